@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+project(lrodom VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(LRODOM_WERROR "Treat compiler warnings as errors (CI sets this)" OFF)
+set(LRODOM_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
+option(LRODOM_FUZZ "Build the libFuzzer targets (needs clang); builds only libraries and fuzzers" OFF)
+option(LRODOM_BENCH "Build the Google Benchmark binaries" ON)
+option(LRODOM_TESTS "Build the unit and integration tests" ON)
+
+include(cmake/LrodomWarnings.cmake)
+include(cmake/LrodomSanitizers.cmake)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PCAP REQUIRED IMPORTED_TARGET libpcap)
+find_package(Threads REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(drivers)
+add_subdirectory(tools)
+
+if(LRODOM_FUZZ)
+  add_subdirectory(test/fuzz)
+elseif(LRODOM_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()

@@ -1,0 +1,3 @@
+add_library(lrodom_core_common STATIC lidar_scan.cpp)
+target_include_directories(lrodom_core_common PUBLIC ${PROJECT_SOURCE_DIR})
+lrodom_target_warnings(lrodom_core_common)

@@ -1,0 +1,267 @@
+#include "drivers/velodyne/scan_assembler.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace lrodom::drivers::velodyne {
+namespace {
+
+using core::TimeNs;
+
+constexpr int kCdegPerTurn = 36000;
+constexpr int kHalfTurnCdeg = kCdegPerTurn / 2;
+// A packet counts as lost when the next one arrives this many nominal periods late.
+constexpr double kGapFactor = 1.5;
+// Before the head speed is measured, a scan that starts more than this past the cut is partial.
+constexpr int kDefaultPartialThresholdCdeg = 1000;
+// Point time offsets are 32-bit nanoseconds.
+constexpr TimeNs kMaxScanDurationLimitNs = 4 * core::kNsPerSec;
+// The slowest rotation the sensors support (300 rpm) bounds the points per revolution.
+constexpr double kSlowestRevolutionUs = 200'000.0;
+
+int wrap_cdeg(int a) { return ((a % kCdegPerTurn) + kCdegPerTurn) % kCdegPerTurn; }
+
+TimeNs floor_div(TimeNs a, TimeNs b) { return a / b - ((a % b != 0) && ((a < 0) != (b < 0))); }
+
+}  // namespace
+
+TimeNs join_top_of_hour(std::uint32_t us_past_hour, TimeNs reference) noexcept {
+  const TimeNs hour_start = floor_div(reference, core::kNsPerHour) * core::kNsPerHour;
+  TimeNs t = hour_start + static_cast<TimeNs>(us_past_hour) * core::kNsPerUs;
+  if (t - reference > core::kNsPerHour / 2) {
+    t -= core::kNsPerHour;
+  } else if (reference - t > core::kNsPerHour / 2) {
+    t += core::kNsPerHour;
+  }
+  return t;
+}
+
+std::size_t ScanAssembler::worst_case_points(core::LidarModel model) noexcept {
+  const ModelSpec* spec = find_model_spec(model);
+  if (spec == nullptr) {
+    std::size_t most = 0;
+    for (auto m : {core::LidarModel::kVlp16, core::LidarModel::kPuckHiRes,
+                   core::LidarModel::kHdl32e, core::LidarModel::kVlp32c}) {
+      most = std::max(most, worst_case_points(m));
+    }
+    return most;
+  }
+  // Dual return carries the most points per second: 384 returns every 6 block durations.
+  const double packets = kSlowestRevolutionUs / packet_duration_us(*spec, core::ReturnMode::kDual);
+  return (static_cast<std::size_t>(std::ceil(packets)) + 2) * kMaxReturnsPerPacket;
+}
+
+ScanAssembler::ScanAssembler(const ScanAssemblerConfig& config, ScanSink& sink)
+    : config_(config),
+      sink_(sink),
+      cut_cdeg_(static_cast<int>(std::lround(config.cut_azimuth_deg * 100.0))),
+      scratch_(config.scan_capacity != 0
+                   ? config.scan_capacity
+                   : worst_case_points(config.model.value_or(core::LidarModel::kUnknown))) {
+  if (!(config.cut_azimuth_deg >= 0.0 && config.cut_azimuth_deg < 360.0)) {
+    throw std::invalid_argument("cut_azimuth_deg: " + std::to_string(config.cut_azimuth_deg) +
+                                " is not in [0, 360)");
+  }
+  if (config.max_scan_duration_ns <= 0 || config.max_scan_duration_ns > kMaxScanDurationLimitNs) {
+    throw std::invalid_argument("max_scan_duration_ns: " +
+                                std::to_string(config.max_scan_duration_ns) +
+                                " is not in (0, 4 s]");
+  }
+  if (config.model && find_model_spec(*config.model) == nullptr) {
+    throw std::invalid_argument("model: unknown is not a decodable model");
+  }
+  cut_cdeg_ = wrap_cdeg(cut_cdeg_);
+}
+
+PacketStatus ScanAssembler::add_packet(std::span<const std::uint8_t> payload,
+                                       TimeNs receive_time) noexcept {
+  const PacketStatus status = parse_data_packet(payload, packet_);
+  switch (status) {
+    case PacketStatus::kOk: break;
+    case PacketStatus::kWrongLength: ++stats_.wrong_length; return status;
+    case PacketStatus::kBadBlockFlag: ++stats_.bad_block_flag; return status;
+    case PacketStatus::kBadAzimuth: ++stats_.bad_azimuth; return status;
+    case PacketStatus::kUnknownProduct:
+    case PacketStatus::kUnknownReturnMode: return status;  // not produced by the parser
+  }
+  if (const PacketStatus selected = select_model(packet_); selected != PacketStatus::kOk) {
+    return selected;
+  }
+  const TimeNs t = packet_time(packet_, receive_time);
+  if (last_packet_time_ && t <= *last_packet_time_) {
+    ++stats_.out_of_order;
+    return PacketStatus::kOk;
+  }
+  note_gap(t);
+  last_packet_time_ = t;
+  last_packet_first_cdeg_ = packet_.blocks[0].azimuth_cdeg;
+  ++stats_.data_packets;
+
+  decode_returns(packet_, *spec_, mode_, decoded_);
+  for (std::size_t i = 0; i < decoded_.count; ++i) append(decoded_.returns[i], t);
+  stats_.invalid_returns += decoded_.invalid_returns;
+  if (scan_ != nullptr) {
+    scan_->counters.invalid_returns += decoded_.invalid_returns;
+    // A packet with no echo at all still belongs to the revolution it was fired in.
+    count_packet_in_scan();
+    if (pending_gap_) attribute_gap();
+  }
+  pending_gap_ = false;
+  return PacketStatus::kOk;
+}
+
+void ScanAssembler::flush() noexcept {
+  if (scan_ == nullptr) return;
+  // The capture ended before the head came round to the cut.
+  scan_->partial = true;
+  close_scan();
+}
+
+PacketStatus ScanAssembler::select_model(const DataPacket& packet) noexcept {
+  const ModelSpec* spec = nullptr;
+  if (config_.model) {
+    spec = find_model_spec(*config_.model);
+    if (packet.product_id != spec->product_id) ++stats_.product_mismatch;
+  } else {
+    spec = find_model_spec(model_from_product_id(packet.product_id));
+    if (spec == nullptr) {
+      ++stats_.unknown_product;
+      return PacketStatus::kUnknownProduct;
+    }
+  }
+  const core::ReturnMode mode = return_mode_from_byte(packet.return_mode);
+  if (mode == core::ReturnMode::kUnknown) {
+    ++stats_.unknown_return_mode;
+    return PacketStatus::kUnknownReturnMode;
+  }
+  if (spec_ != nullptr && (spec != spec_ || mode != mode_)) {
+    // One scan never mixes geometries or echo layouts.
+    ++stats_.model_changes;
+    if (scan_ != nullptr) close_scan();
+    rate_cdeg_per_ns_ = 0.0;
+  }
+  spec_ = spec;
+  mode_ = mode;
+  return PacketStatus::kOk;
+}
+
+TimeNs ScanAssembler::packet_time(const DataPacket& packet, TimeNs receive_time) noexcept {
+  const auto duration_ns = static_cast<TimeNs>(packet_duration_us(*spec_, mode_) * 1000.0);
+  if (config_.time_source == PacketTimeSource::kReceive) return receive_time - duration_ns;
+  if (packet.timestamp_us >= 3'600'000'000u) {
+    ++stats_.bad_timestamp;
+    return receive_time - duration_ns;
+  }
+  return join_top_of_hour(packet.timestamp_us, receive_time);
+}
+
+void ScanAssembler::note_gap(TimeNs packet_start) noexcept {
+  if (!last_packet_time_) return;
+  const double period_ns = packet_duration_us(*spec_, mode_) * 1000.0;
+  const auto dt = static_cast<double>(packet_start - *last_packet_time_);
+  if (dt > kGapFactor * period_ns) {
+    const auto missing = static_cast<std::uint32_t>(std::max(1.0, std::round(dt / period_ns) - 1));
+    ++stats_.gaps;
+    stats_.missing_packets += missing;
+    pending_gap_ = true;
+    pending_missing_ = missing;
+    return;
+  }
+  // Head speed from consecutive packets only: across a hole the azimuth may have wrapped.
+  const int advance = wrap_cdeg(packet_.blocks[0].azimuth_cdeg - last_packet_first_cdeg_);
+  if (advance < kHalfTurnCdeg) {
+    const double rate = advance / dt;
+    rate_cdeg_per_ns_ = rate_cdeg_per_ns_ == 0.0 ? rate : 0.9 * rate_cdeg_per_ns_ + 0.1 * rate;
+  }
+}
+
+bool ScanAssembler::crosses_cut(std::uint16_t firing_cdeg, TimeNs t) const noexcept {
+  const int prev = wrap_cdeg(last_firing_cdeg_ - cut_cdeg_);
+  const int cur = wrap_cdeg(firing_cdeg - cut_cdeg_);
+  const int forward = wrap_cdeg(cur - prev);
+  if (pending_gap_ && rate_cdeg_per_ns_ > 0.0) {
+    // Across a hole the azimuth alone is ambiguous: count the whole turns the measured head
+    // speed says went by.
+    const double travelled = rate_cdeg_per_ns_ * static_cast<double>(t - last_point_time_);
+    if (std::round((travelled - forward) / kCdegPerTurn) >= 1.0) return true;
+  }
+  // A small backward step (rounding, jitter between packets) is not a wrap.
+  return cur < prev && forward < kHalfTurnCdeg;
+}
+
+void ScanAssembler::append(const DecodedReturn& r, TimeNs packet_start) noexcept {
+  const TimeNs t = packet_start + static_cast<TimeNs>(r.time_offset_ns);
+  if (scan_ == nullptr) {
+    open_scan(r.firing_azimuth_cdeg, t);
+  } else if (crosses_cut(r.firing_azimuth_cdeg, t)) {
+    // A hole that spans the cut took this revolution's tail.
+    if (pending_gap_) attribute_gap();
+    close_scan();
+    open_scan(r.firing_azimuth_cdeg, t);
+  } else if (t - scan_->start_ns > config_.max_scan_duration_ns) {
+    ++stats_.stalled_scans;
+    close_scan();
+    open_scan(r.firing_azimuth_cdeg, t);
+  }
+  if (pending_gap_) attribute_gap();
+  count_packet_in_scan();
+  core::LidarPoint p;
+  p.x = r.x;
+  p.y = r.y;
+  p.z = r.z;
+  p.intensity = static_cast<float>(r.reflectivity);
+  p.time_offset_ns = static_cast<std::uint32_t>(t - scan_->start_ns);
+  p.azimuth_cdeg = r.azimuth_cdeg;
+  p.ring = r.ring;
+  p.echo = r.echo;
+  scan_->push_back(p);
+  scan_->end_ns = t;
+  last_firing_cdeg_ = r.firing_azimuth_cdeg;
+  last_point_time_ = t;
+}
+
+void ScanAssembler::count_packet_in_scan() noexcept {
+  if (scan_packet_mark_ == stats_.data_packets) return;
+  ++scan_->counters.packets;
+  scan_packet_mark_ = stats_.data_packets;
+}
+
+void ScanAssembler::attribute_gap() noexcept {
+  ++scan_->counters.gaps;
+  scan_->counters.missing_packets += pending_missing_;
+  pending_gap_ = false;
+}
+
+void ScanAssembler::open_scan(std::uint16_t first_firing_cdeg, TimeNs t) noexcept {
+  scan_ = sink_.begin_scan();
+  scan_from_sink_ = scan_ != nullptr;
+  if (!scan_from_sink_) scan_ = &scratch_;
+  scan_->clear();
+  scan_packet_mark_ = 0;
+  scan_->sequence = next_sequence_++;
+  scan_->start_ns = t;
+  scan_->end_ns = t;
+  scan_->model = spec_->model;
+  scan_->return_mode = mode_;
+  // A revolution that starts well past the cut lost its beginning (start-up or a hole).
+  const double packet_span =
+      rate_cdeg_per_ns_ * packet_duration_us(*spec_, mode_) * 1000.0 * kGapFactor;
+  const double threshold = rate_cdeg_per_ns_ > 0.0 ? packet_span : kDefaultPartialThresholdCdeg;
+  scan_->partial = wrap_cdeg(first_firing_cdeg - cut_cdeg_) > threshold;
+}
+
+void ScanAssembler::close_scan() noexcept {
+  if (scan_->partial) ++stats_.partial_scans;
+  stats_.overflow_points += scan_->counters.overflow_points;
+  if (scan_from_sink_) {
+    sink_.publish_scan();
+    ++stats_.scans_published;
+  } else {
+    ++stats_.scans_dropped;
+  }
+  scan_ = nullptr;
+}
+
+}  // namespace lrodom::drivers::velodyne

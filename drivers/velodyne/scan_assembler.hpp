@@ -1,0 +1,131 @@
+#pragma once
+// Cuts the stream of Velodyne data packets into revolutions (LidarScans) at a configurable
+// azimuth, stamping every point with its own firing time on the host time base.
+
+#include <cstdint>
+#include <optional>
+
+#include "core/common/lidar_model.hpp"
+#include "core/common/lidar_scan.hpp"
+#include "core/common/time.hpp"
+#include "drivers/velodyne/packet_decoder.hpp"
+#include "drivers/velodyne/velodyne_model.hpp"
+#include "drivers/velodyne/velodyne_packet.hpp"
+
+namespace lrodom::drivers::velodyne {
+
+// Where completed scans go. The live driver hands out ring slots; tools and tests keep their own.
+class ScanSink {
+ public:
+  virtual ~ScanSink() = default;
+  // An empty scan to fill, or nullptr when the consumer is behind (that scan is then dropped
+  // and counted). The assembler clears it before use.
+  virtual core::LidarScan* begin_scan() noexcept = 0;
+  // The scan returned by the last begin_scan() is complete.
+  virtual void publish_scan() noexcept = 0;
+};
+
+enum class PacketTimeSource : std::uint8_t {
+  // The packet's top-of-hour microseconds joined with the hour of the receive time: exact
+  // firing times when the sensor is synchronised (PPS/GPS); a fixed offset of up to half an
+  // hour otherwise.
+  kSensorTopOfHour,
+  // The receive time minus the packet's own duration: no synchronisation needed, but network
+  // and kernel jitter land on the points.
+  kReceive,
+};
+
+struct ScanAssemblerConfig {
+  double cut_azimuth_deg = 0.0;               // a revolution starts when the head passes this
+  std::optional<core::LidarModel> model;      // overrides the packet's product id when set
+  PacketTimeSource time_source = PacketTimeSource::kSensorTopOfHour;
+  std::size_t scan_capacity = 0;              // points; 0 = the model's worst case at 300 rpm
+  // A revolution that has not closed after this long is closed anyway (the head stopped).
+  core::TimeNs max_scan_duration_ns = core::kNsPerSec;
+};
+
+struct ScanAssemblerStats {
+  std::uint64_t data_packets = 0;       // packets decoded into points
+  std::uint64_t wrong_length = 0;       // payloads that are not 1206 bytes
+  std::uint64_t bad_block_flag = 0;
+  std::uint64_t bad_azimuth = 0;
+  std::uint64_t unknown_product = 0;    // product id unknown and no model configured
+  std::uint64_t unknown_return_mode = 0;
+  std::uint64_t product_mismatch = 0;   // decoded as the configured model despite its product id
+  std::uint64_t model_changes = 0;      // model or return mode changed mid-stream
+  std::uint64_t bad_timestamp = 0;      // top-of-hour field >= one hour; receive time used
+  std::uint64_t out_of_order = 0;       // packets not newer than their predecessor, dropped
+  std::uint64_t gaps = 0;               // holes in the packet stream
+  std::uint64_t missing_packets = 0;    // packets estimated lost in those holes
+  std::uint64_t scans_published = 0;
+  std::uint64_t scans_dropped = 0;      // completed while the sink had no room
+  std::uint64_t partial_scans = 0;
+  std::uint64_t stalled_scans = 0;      // closed by max_scan_duration_ns
+  std::uint64_t invalid_returns = 0;
+  std::uint64_t overflow_points = 0;
+};
+
+// Joins a top-of-hour timestamp with the hour of `reference`, choosing the hour that puts the
+// result within half an hour of the reference.
+core::TimeNs join_top_of_hour(std::uint32_t us_past_hour, core::TimeNs reference) noexcept;
+
+class ScanAssembler {
+ public:
+  // Preallocates the scratch scan used while the sink is full. Throws std::invalid_argument for
+  // a bad configuration (start-up only).
+  ScanAssembler(const ScanAssemblerConfig& config, ScanSink& sink);
+
+  // Feeds one UDP payload from the data port, received at `receive_time` (host clock).
+  // Returns kOk or why the packet was skipped (also counted in stats()).
+  PacketStatus add_packet(std::span<const std::uint8_t> payload, core::TimeNs receive_time) noexcept;
+
+  // Publishes the revolution in progress, if any, flagged partial (end of a capture).
+  void flush() noexcept;
+
+  const ScanAssemblerStats& stats() const noexcept { return stats_; }
+  // The model and return mode of the last decoded packet.
+  core::LidarModel model() const noexcept { return spec_ ? spec_->model : core::LidarModel::kUnknown; }
+  core::ReturnMode return_mode() const noexcept { return mode_; }
+  // The points-per-scan capacity in use.
+  std::size_t scan_capacity() const noexcept { return scratch_.capacity(); }
+
+  // Worst-case points in one revolution of `model` at 300 rpm, the slowest supported speed.
+  static std::size_t worst_case_points(core::LidarModel model) noexcept;
+
+ private:
+  PacketStatus select_model(const DataPacket& packet) noexcept;
+  core::TimeNs packet_time(const DataPacket& packet, core::TimeNs receive_time) noexcept;
+  void note_gap(core::TimeNs packet_start) noexcept;
+  void append(const DecodedReturn& r, core::TimeNs packet_start) noexcept;
+  void count_packet_in_scan() noexcept;
+  void attribute_gap() noexcept;
+  bool crosses_cut(std::uint16_t firing_cdeg, core::TimeNs t) const noexcept;
+  void open_scan(std::uint16_t first_firing_cdeg, core::TimeNs t) noexcept;
+  void close_scan() noexcept;
+
+  ScanAssemblerConfig config_;
+  ScanSink& sink_;
+  int cut_cdeg_;
+  core::LidarScan scratch_;        // receives a scan the sink had no room for
+  core::LidarScan* scan_ = nullptr;  // the revolution being filled, if any
+  bool scan_from_sink_ = false;
+
+  const ModelSpec* spec_ = nullptr;
+  core::ReturnMode mode_ = core::ReturnMode::kUnknown;
+  std::uint64_t next_sequence_ = 0;
+
+  DataPacket packet_{};
+  DecodedPacket decoded_{};
+  std::optional<core::TimeNs> last_packet_time_;
+  std::uint16_t last_firing_cdeg_ = 0;  // firing azimuth of the last point appended
+  core::TimeNs last_point_time_ = 0;
+  std::uint64_t scan_packet_mark_ = 0;  // data_packets value last counted in the open scan
+  bool pending_gap_ = false;            // a hole was seen just before the current packet
+  std::uint32_t pending_missing_ = 0;
+  double rate_cdeg_per_ns_ = 0.0;       // head speed, smoothed; 0 = not yet measured
+  std::uint16_t last_packet_first_cdeg_ = 0;
+
+  ScanAssemblerStats stats_;
+};
+
+}  // namespace lrodom::drivers::velodyne

@@ -1,0 +1,13 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_subdirectory(core/common)
+add_subdirectory(drivers/velodyne)
+foreach(dir drivers/capture drivers/io)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+if(LRODOM_BENCH)
+  add_subdirectory(bench)
+endif()
