@@ -27,6 +27,14 @@ bool LidarScan::push_back(const LidarPoint& p) noexcept {
   return true;
 }
 
+std::span<LidarPoint> LidarScan::grow(std::size_t n) noexcept {
+  const std::size_t granted = std::min(n, capacity_ - size_);
+  counters.overflow_points += static_cast<std::uint32_t>(n - granted);
+  const std::span<LidarPoint> added{points_.get() + size_, granted};
+  size_ += granted;
+  return added;
+}
+
 void LidarScan::copy_from(const LidarScan& other) noexcept {
   const std::size_t n = std::min(capacity_, other.size_);
   std::copy_n(other.points_.get(), n, points_.get());

@@ -36,6 +36,10 @@ class LidarScan {
   // Appends if there is room; otherwise counts the point as overflow and returns false.
   bool push_back(const LidarPoint& p) noexcept;
 
+  // Appends up to n uninitialised points for the caller to fill; those beyond capacity are
+  // counted as overflow. Returns the new points.
+  std::span<LidarPoint> grow(std::size_t n) noexcept;
+
   // Copies points and metadata from another scan, up to this scan's capacity.
   void copy_from(const LidarScan& other) noexcept;
 

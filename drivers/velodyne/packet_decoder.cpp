@@ -33,11 +33,16 @@ const AzimuthTable& azimuth_table() {
   return table;
 }
 
-int wrap_cdeg(int a) { return ((a % kCdegPerTurn) + kCdegPerTurn) % kCdegPerTurn; }
+// Brings an azimuth that is at most one turn off back into 0..35999 without a division.
+int wrap_once(int a) {
+  if (a < 0) return a + kCdegPerTurn;
+  if (a >= kCdegPerTurn) return a - kCdegPerTurn;
+  return a;
+}
 
 // Azimuth advance from block `from` to block `to` of the same packet, if plausible.
 int block_advance(const DataPacket& p, std::size_t from, std::size_t to) {
-  const int d = wrap_cdeg(p.blocks[to].azimuth_cdeg - p.blocks[from].azimuth_cdeg);
+  const int d = wrap_once(p.blocks[to].azimuth_cdeg - p.blocks[from].azimuth_cdeg);
   return d <= kMaxBlockAdvanceCdeg ? d : 0;
 }
 
@@ -46,7 +51,7 @@ struct Emitter {
   const AzimuthTable& table;
   DecodedPacket& out;
 
-  void emit(const RawBlock& block, std::size_t k, int advance_cdeg, double block_start_us,
+  void emit(const RawBlock& block, std::size_t k, int advance_cdeg, std::uint32_t block_start_ns,
             EchoKind echo) {
     const std::uint16_t raw = block.distance[k];
     if (raw == 0) {
@@ -54,10 +59,11 @@ struct Emitter {
       return;
     }
     const std::uint8_t laser = spec.laser_of_record(k);
-    const double fraction = spec.record_time_us[k] / spec.block_duration_us;
-    const int firing = wrap_cdeg(block.azimuth_cdeg +
-                                 static_cast<int>(std::lround(advance_cdeg * fraction)));
-    const int beam = wrap_cdeg(firing + spec.azimuth_offset_cdeg[laser]);
+    // Round half up, as the manuals' interpolation does; advance and fraction are >= 0.
+    const int step = static_cast<int>(static_cast<float>(advance_cdeg) * spec.record_fraction[k] +
+                                      0.5f);
+    const int firing = wrap_once(block.azimuth_cdeg + step);
+    const int beam = wrap_once(firing + spec.azimuth_offset_cdeg[laser]);
     const float d = static_cast<float>(raw) * spec.distance_unit_m;
     const float xy = d * spec.cos_elevation[laser];
     DecodedReturn& r = out.returns[out.count++];
@@ -65,8 +71,7 @@ struct Emitter {
     // Velodyne azimuth grows clockwise seen from above, so y (left) is minus the sine.
     r.y = -xy * table.sin_az[static_cast<std::size_t>(beam)];
     r.z = d * spec.sin_elevation[laser];
-    r.time_offset_ns = static_cast<std::uint32_t>(
-        std::lround((block_start_us + spec.record_time_us[k]) * 1000.0));
+    r.time_offset_ns = block_start_ns + spec.record_time_ns[k];
     r.azimuth_cdeg = static_cast<std::uint16_t>(beam);
     r.firing_azimuth_cdeg = static_cast<std::uint16_t>(firing);
     r.reflectivity = block.reflectivity[k];
@@ -88,7 +93,7 @@ ReturnMode return_mode_from_byte(std::uint8_t byte) noexcept {
 
 double packet_duration_us(const ModelSpec& spec, ReturnMode mode) noexcept {
   const double blocks_in_time = mode == ReturnMode::kDual ? kBlocksPerPacket / 2 : kBlocksPerPacket;
-  return blocks_in_time * spec.block_duration_us;
+  return blocks_in_time * spec.block_duration_ns * 1e-3;
 }
 
 void decode_returns(const DataPacket& packet, const ModelSpec& spec, ReturnMode mode,
@@ -103,12 +108,12 @@ void decode_returns(const DataPacket& packet, const ModelSpec& spec, ReturnMode 
   for (std::size_t b = 0; b < kBlocksPerPacket; b += step) {
     // The last firing group has no successor in this packet: keep the previous advance.
     if (b + step < kBlocksPerPacket) advance = block_advance(packet, b, b + step);
-    const double block_start_us = static_cast<double>(b / step) * spec.block_duration_us;
+    const auto block_start_ns = static_cast<std::uint32_t>(b / step) * spec.block_duration_ns;
     const RawBlock& first = packet.blocks[b];
     if (mode != ReturnMode::kDual) {
       const EchoKind echo = mode == ReturnMode::kLast ? EchoKind::kLast : EchoKind::kStrongest;
       for (std::size_t k = 0; k < kRecordsPerBlock; ++k) {
-        emitter.emit(first, k, advance, block_start_us, echo);
+        emitter.emit(first, k, advance, block_start_ns, echo);
       }
       continue;
     }
@@ -118,12 +123,12 @@ void decode_returns(const DataPacket& packet, const ModelSpec& spec, ReturnMode 
       const bool same = first.distance[k] == second.distance[k] &&
                         first.reflectivity[k] == second.reflectivity[k];
       if (same) {
-        emitter.emit(first, k, advance, block_start_us, EchoKind::kStrongestAndLast);
+        emitter.emit(first, k, advance, block_start_ns, EchoKind::kStrongestAndLast);
         // The duplicate is not a missing echo: count nothing for it.
         continue;
       }
-      emitter.emit(first, k, advance, block_start_us, EchoKind::kLast);
-      emitter.emit(second, k, advance, block_start_us, EchoKind::kStrongest);
+      emitter.emit(first, k, advance, block_start_ns, EchoKind::kLast);
+      emitter.emit(second, k, advance, block_start_ns, EchoKind::kStrongest);
     }
   }
 }

@@ -100,7 +100,7 @@ PacketStatus ScanAssembler::add_packet(std::span<const std::uint8_t> payload,
   ++stats_.data_packets;
 
   decode_returns(packet_, *spec_, mode_, decoded_);
-  for (std::size_t i = 0; i < decoded_.count; ++i) append(decoded_.returns[i], t);
+  append_returns(t);
   stats_.invalid_returns += decoded_.invalid_returns;
   if (scan_ != nullptr) {
     scan_->counters.invalid_returns += decoded_.invalid_returns;
@@ -177,10 +177,14 @@ void ScanAssembler::note_gap(TimeNs packet_start) noexcept {
   }
 }
 
-bool ScanAssembler::crosses_cut(std::uint16_t firing_cdeg, TimeNs t) const noexcept {
-  const int prev = wrap_cdeg(last_firing_cdeg_ - cut_cdeg_);
-  const int cur = wrap_cdeg(firing_cdeg - cut_cdeg_);
-  const int forward = wrap_cdeg(cur - prev);
+int ScanAssembler::past_cut(std::uint16_t firing_cdeg) const noexcept {
+  const int rel = firing_cdeg - cut_cdeg_;
+  return rel < 0 ? rel + kCdegPerTurn : rel;
+}
+
+bool ScanAssembler::crosses_cut(int cur, TimeNs t) const noexcept {
+  const int prev = last_past_cut_cdeg_;
+  const int forward = cur >= prev ? cur - prev : cur - prev + kCdegPerTurn;
   if (pending_gap_ && rate_cdeg_per_ns_ > 0.0) {
     // Across a hole the azimuth alone is ambiguous: count the whole turns the measured head
     // speed says went by.
@@ -191,35 +195,63 @@ bool ScanAssembler::crosses_cut(std::uint16_t firing_cdeg, TimeNs t) const noexc
   return cur < prev && forward < kHalfTurnCdeg;
 }
 
-void ScanAssembler::append(const DecodedReturn& r, TimeNs packet_start) noexcept {
-  const TimeNs t = packet_start + static_cast<TimeNs>(r.time_offset_ns);
-  if (scan_ == nullptr) {
-    open_scan(r.firing_azimuth_cdeg, t);
-  } else if (crosses_cut(r.firing_azimuth_cdeg, t)) {
-    // A hole that spans the cut took this revolution's tail.
+void ScanAssembler::append_returns(TimeNs packet_start) noexcept {
+  const std::size_t n = decoded_.count;
+  std::size_t i = 0;
+  while (i < n) {
+    // The first return of a run decides which scan it opens or continues...
+    const TimeNs t = packet_start + static_cast<TimeNs>(decoded_.returns[i].time_offset_ns);
+    const int cur = past_cut(decoded_.returns[i].firing_azimuth_cdeg);
+    if (scan_ == nullptr) {
+      open_scan(cur, t);
+    } else if (crosses_cut(cur, t)) {
+      // A hole that spans the cut took this revolution's tail.
+      if (pending_gap_) attribute_gap();
+      close_scan();
+      open_scan(cur, t);
+    } else if (t - scan_->start_ns > config_.max_scan_duration_ns) {
+      ++stats_.stalled_scans;
+      close_scan();
+      open_scan(cur, t);
+    }
     if (pending_gap_) attribute_gap();
-    close_scan();
-    open_scan(r.firing_azimuth_cdeg, t);
-  } else if (t - scan_->start_ns > config_.max_scan_duration_ns) {
-    ++stats_.stalled_scans;
-    close_scan();
-    open_scan(r.firing_azimuth_cdeg, t);
+    count_packet_in_scan();
+    // ...and the run extends, without any more decisions, to the next cut or the time limit.
+    const TimeNs deadline = scan_->start_ns + config_.max_scan_duration_ns;
+    int prev = cur;
+    std::size_t end = i + 1;
+    for (; end < n; ++end) {
+      const DecodedReturn& r = decoded_.returns[end];
+      const int next = past_cut(r.firing_azimuth_cdeg);
+      if (next < prev && prev - next > kHalfTurnCdeg) break;
+      if (packet_start + static_cast<TimeNs>(r.time_offset_ns) > deadline) break;
+      prev = next;
+    }
+    copy_run(i, end, packet_start);
+    last_past_cut_cdeg_ = prev;
+    i = end;
   }
-  if (pending_gap_) attribute_gap();
-  count_packet_in_scan();
-  core::LidarPoint p;
-  p.x = r.x;
-  p.y = r.y;
-  p.z = r.z;
-  p.intensity = static_cast<float>(r.reflectivity);
-  p.time_offset_ns = static_cast<std::uint32_t>(t - scan_->start_ns);
-  p.azimuth_cdeg = r.azimuth_cdeg;
-  p.ring = r.ring;
-  p.echo = r.echo;
-  scan_->push_back(p);
-  scan_->end_ns = t;
-  last_firing_cdeg_ = r.firing_azimuth_cdeg;
-  last_point_time_ = t;
+}
+
+void ScanAssembler::copy_run(std::size_t begin, std::size_t end, TimeNs packet_start) noexcept {
+  const DecodedReturn& last = decoded_.returns[end - 1];
+  last_point_time_ = packet_start + static_cast<TimeNs>(last.time_offset_ns);
+  scan_->end_ns = last_point_time_;
+  // Offsets within the scan: the packet's offset from the scan start plus the return's own.
+  const auto base = static_cast<std::uint32_t>(packet_start - scan_->start_ns);
+  const std::span<core::LidarPoint> out = scan_->grow(end - begin);
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const DecodedReturn& r = decoded_.returns[begin + k];
+    core::LidarPoint& p = out[k];
+    p.x = r.x;
+    p.y = r.y;
+    p.z = r.z;
+    p.intensity = static_cast<float>(r.reflectivity);
+    p.time_offset_ns = base + r.time_offset_ns;
+    p.azimuth_cdeg = r.azimuth_cdeg;
+    p.ring = r.ring;
+    p.echo = r.echo;
+  }
 }
 
 void ScanAssembler::count_packet_in_scan() noexcept {
@@ -234,7 +266,7 @@ void ScanAssembler::attribute_gap() noexcept {
   pending_gap_ = false;
 }
 
-void ScanAssembler::open_scan(std::uint16_t first_firing_cdeg, TimeNs t) noexcept {
+void ScanAssembler::open_scan(int first_past_cut_cdeg, TimeNs t) noexcept {
   scan_ = sink_.begin_scan();
   scan_from_sink_ = scan_ != nullptr;
   if (!scan_from_sink_) scan_ = &scratch_;
@@ -249,7 +281,7 @@ void ScanAssembler::open_scan(std::uint16_t first_firing_cdeg, TimeNs t) noexcep
   const double packet_span =
       rate_cdeg_per_ns_ * packet_duration_us(*spec_, mode_) * 1000.0 * kGapFactor;
   const double threshold = rate_cdeg_per_ns_ > 0.0 ? packet_span : kDefaultPartialThresholdCdeg;
-  scan_->partial = wrap_cdeg(first_firing_cdeg - cut_cdeg_) > threshold;
+  scan_->partial = first_past_cut_cdeg > threshold;
 }
 
 void ScanAssembler::close_scan() noexcept {

@@ -86,6 +86,8 @@ class ScanAssembler {
   // The model and return mode of the last decoded packet.
   core::LidarModel model() const noexcept { return spec_ ? spec_->model : core::LidarModel::kUnknown; }
   core::ReturnMode return_mode() const noexcept { return mode_; }
+  // Firing time of the last accepted packet's first block, if any.
+  std::optional<core::TimeNs> last_packet_time() const noexcept { return last_packet_time_; }
   // The points-per-scan capacity in use.
   std::size_t scan_capacity() const noexcept { return scratch_.capacity(); }
 
@@ -96,11 +98,16 @@ class ScanAssembler {
   PacketStatus select_model(const DataPacket& packet) noexcept;
   core::TimeNs packet_time(const DataPacket& packet, core::TimeNs receive_time) noexcept;
   void note_gap(core::TimeNs packet_start) noexcept;
-  void append(const DecodedReturn& r, core::TimeNs packet_start) noexcept;
+  // Distributes the decoded returns of the current packet over scans.
+  void append_returns(core::TimeNs packet_start) noexcept;
+  // Appends decoded_.returns[begin, end) to the open scan.
+  void copy_run(std::size_t begin, std::size_t end, core::TimeNs packet_start) noexcept;
   void count_packet_in_scan() noexcept;
   void attribute_gap() noexcept;
-  bool crosses_cut(std::uint16_t firing_cdeg, core::TimeNs t) const noexcept;
-  void open_scan(std::uint16_t first_firing_cdeg, core::TimeNs t) noexcept;
+  // Azimuth travelled from the cut to `firing_cdeg`, 0..35999.
+  int past_cut(std::uint16_t firing_cdeg) const noexcept;
+  bool crosses_cut(int past_cut_cdeg, core::TimeNs t) const noexcept;
+  void open_scan(int first_past_cut_cdeg, core::TimeNs t) noexcept;
   void close_scan() noexcept;
 
   ScanAssemblerConfig config_;
@@ -117,7 +124,7 @@ class ScanAssembler {
   DataPacket packet_{};
   DecodedPacket decoded_{};
   std::optional<core::TimeNs> last_packet_time_;
-  std::uint16_t last_firing_cdeg_ = 0;  // firing azimuth of the last point appended
+  int last_past_cut_cdeg_ = 0;          // past_cut() of the last point appended
   core::TimeNs last_point_time_ = 0;
   std::uint64_t scan_packet_mark_ = 0;  // data_packets value last counted in the open scan
   bool pending_gap_ = false;            // a hole was seen just before the current packet

@@ -13,15 +13,15 @@ using core::LidarModel;
 
 // VLP-16 and Puck Hi-Res: 16 lasers fired every 2.304 us, the sequence repeated every 55.296 us,
 // two sequences per block (VLP-16 manual, "Precision azimuth calculation").
-constexpr double kVlp16LaserUs = 2.304;
-constexpr double kVlp16SequenceUs = 55.296;
+constexpr std::uint32_t kVlp16LaserNs = 2'304;
+constexpr std::uint32_t kVlp16SequenceNs = 55'296;
 // HDL-32E: 32 lasers fired 1.152 us apart, one block every 46.08 us (HDL-32E manual).
-constexpr double kHdl32LaserUs = 1.152;
-constexpr double kHdl32BlockUs = 46.08;
+constexpr std::uint32_t kHdl32LaserNs = 1'152;
+constexpr std::uint32_t kHdl32BlockNs = 46'080;
 // VLP-32C: 32 lasers fired in 16 simultaneous pairs 2.304 us apart, one sequence (block) every
 // 55.296 us (VLP-32C manual, firing timing table).
-constexpr double kVlp32PairUs = 2.304;
-constexpr double kVlp32BlockUs = 55.296;
+constexpr std::uint32_t kVlp32PairNs = 2'304;
+constexpr std::uint32_t kVlp32BlockNs = 55'296;
 
 // Fills the fields derived from the elevation and azimuth-offset tables.
 ModelSpec with_derived_tables(ModelSpec s) {
@@ -38,6 +38,8 @@ ModelSpec with_derived_tables(ModelSpec s) {
     s.sin_elevation[i] = static_cast<float>(std::sin(el));
     s.azimuth_offset_cdeg[i] =
         static_cast<std::int16_t>(std::lround(s.azimuth_offset_deg[i] * 100.0f));
+    s.record_fraction[i] = static_cast<float>(s.record_time_ns[i]) /
+                           static_cast<float>(s.block_duration_ns);
   }
   return s;
 }
@@ -48,12 +50,12 @@ ModelSpec make_vlp16_class(LidarModel model, std::uint8_t product, std::array<fl
   s.product_id = product;
   s.lasers = 16;
   s.distance_unit_m = 0.002f;
-  s.block_duration_us = 2 * kVlp16SequenceUs;
+  s.block_duration_ns = 2 * kVlp16SequenceNs;
   s.elevation_deg = el;
   s.azimuth_offset_deg = {};
   for (std::size_t k = 0; k < 32; ++k) {
-    s.record_time_us[k] = static_cast<double>(k / 16) * kVlp16SequenceUs +
-                          static_cast<double>(k % 16) * kVlp16LaserUs;
+    s.record_time_ns[k] = static_cast<std::uint32_t>(k / 16) * kVlp16SequenceNs +
+                          static_cast<std::uint32_t>(k % 16) * kVlp16LaserNs;
   }
   return with_derived_tables(s);
 }
@@ -64,13 +66,15 @@ ModelSpec make_hdl32e() {
   s.product_id = kProductHdl32e;
   s.lasers = 32;
   s.distance_unit_m = 0.002f;
-  s.block_duration_us = kHdl32BlockUs;
+  s.block_duration_ns = kHdl32BlockNs;
   s.elevation_deg = {-30.67f, -9.33f, -29.33f, -8.00f, -28.00f, -6.67f, -26.67f, -5.33f,
                      -25.33f, -4.00f, -24.00f, -2.67f, -22.67f, -1.33f, -21.33f, 0.00f,
                      -20.00f, 1.33f,  -18.67f, 2.67f,  -17.33f, 4.00f,  -16.00f, 5.33f,
                      -14.67f, 6.67f,  -13.33f, 8.00f,  -12.00f, 9.33f,  -10.67f, 10.67f};
   s.azimuth_offset_deg = {};
-  for (std::size_t k = 0; k < 32; ++k) s.record_time_us[k] = static_cast<double>(k) * kHdl32LaserUs;
+  for (std::size_t k = 0; k < 32; ++k) {
+    s.record_time_ns[k] = static_cast<std::uint32_t>(k) * kHdl32LaserNs;
+  }
   return with_derived_tables(s);
 }
 
@@ -80,7 +84,7 @@ ModelSpec make_vlp32c() {
   s.product_id = kProductVlp32c;
   s.lasers = 32;
   s.distance_unit_m = 0.004f;
-  s.block_duration_us = kVlp32BlockUs;
+  s.block_duration_ns = kVlp32BlockNs;
   s.elevation_deg = {-25.0f,   -1.0f,   -1.667f, -15.639f, -11.31f, 0.0f,    -0.667f, -8.843f,
                      -7.254f,  0.333f,  -0.333f, -6.148f,  -5.333f, 1.333f,  0.667f,  -4.0f,
                      -4.667f,  1.667f,  1.0f,    -3.667f,  -3.333f, 3.333f,  2.333f,  -2.667f,
@@ -90,7 +94,7 @@ ModelSpec make_vlp32c() {
                           1.4f,  -4.2f, 1.4f, -4.2f, 4.2f,  -1.4f, 1.4f, -1.4f,
                           1.4f,  -1.4f, 1.4f, -4.2f, 4.2f,  -1.4f, 1.4f, -1.4f};
   for (std::size_t k = 0; k < 32; ++k) {
-    s.record_time_us[k] = static_cast<double>(k / 2) * kVlp32PairUs;
+    s.record_time_ns[k] = static_cast<std::uint32_t>(k / 2) * kVlp32PairNs;
   }
   return with_derived_tables(s);
 }

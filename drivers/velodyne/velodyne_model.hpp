@@ -18,19 +18,21 @@ struct ModelSpec {
   std::uint8_t product_id;
   std::uint8_t lasers;      // 16 or 32
   float distance_unit_m;    // size of one distance count
-  // Time from the start of one block's firing to the next block's, in single-return mode.
-  double block_duration_us;
+  // Time from the start of one block's firing to the next block's, in single-return mode. All
+  // firing times of these sensors are whole nanoseconds.
+  std::uint32_t block_duration_ns;
   // Per laser id (0..lasers-1): vertical angle and the horizontal offset of its beam.
   std::array<float, 32> elevation_deg;
   std::array<float, 32> azimuth_offset_deg;
   // Firing time of record k (0..31) within its block, relative to the block's first firing.
-  std::array<double, 32> record_time_us;
+  std::array<std::uint32_t, 32> record_time_ns;
   // Ring of a laser: its rank when the lasers are sorted by elevation, 0 = lowest.
   std::array<std::uint8_t, 32> ring_of_laser;
   // Derived once from the tables above, for the decoder's inner loop.
   std::array<float, 32> cos_elevation;
   std::array<float, 32> sin_elevation;
   std::array<std::int16_t, 32> azimuth_offset_cdeg;
+  std::array<float, 32> record_fraction;  // record_time_ns / block_duration_ns
 
   // Laser id of record k: VLP-16 class sensors fire their 16 lasers twice per block.
   std::uint8_t laser_of_record(std::size_t k) const noexcept {

@@ -35,6 +35,19 @@ TEST(LidarScan, ClearKeepsCapacityAndStorage) {
   EXPECT_EQ(scan.points().data(), storage);
 }
 
+TEST(LidarScan, GrowHandsOutRoomAndCountsTheRest) {
+  LidarScan scan(5);
+  scan.push_back(point(1, 0));
+  auto first = scan.grow(3);
+  ASSERT_EQ(first.size(), 3u);
+  for (auto& p : first) p = point(2, 1);
+  auto second = scan.grow(4);
+  EXPECT_EQ(second.size(), 1u);
+  EXPECT_EQ(scan.size(), 5u);
+  EXPECT_EQ(scan.counters.overflow_points, 3u);
+  EXPECT_EQ(scan.points()[3].x, 2.0f);
+}
+
 TEST(LidarScan, PointTimeIsStartPlusOffset) {
   LidarScan scan(1);
   scan.start_ns = 1'000'000'000'000;

@@ -1,8 +1,16 @@
 add_executable(test_drivers_velodyne
   test_velodyne_packet.cpp
   test_packet_decoder.cpp
-  test_scan_assembler.cpp)
-target_link_libraries(test_drivers_velodyne PRIVATE lrodom_drivers_velodyne GTest::gtest_main)
+  test_scan_assembler.cpp
+  test_velodyne_real_capture.cpp)
+target_link_libraries(test_drivers_velodyne PRIVATE lrodom_drivers_velodyne lrodom_drivers_capture
+                                                    GTest::gtest_main)
 lrodom_target_warnings(test_drivers_velodyne)
 gtest_discover_tests(test_drivers_velodyne DISCOVERY_MODE PRE_TEST
                      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# The tool's report on the real capture: what it decodes and that it flags the wrong product id.
+add_test(NAME tools.inspect_real_capture
+         COMMAND lrodom-inspect pcap ${PROJECT_SOURCE_DIR}/test/data/hdl32e_real_capture.pcap)
+set_tests_properties(tools.inspect_real_capture PROPERTIES PASS_REGULAR_EXPRESSION
+  "port 2368: 84 port 8308: 16.*lidar data packets: 84 decoded.*WARNING: the packets' cadence does not fit a HDL-32E; it fits VLP-16.*position packets: 16")
