@@ -1,4 +1,4 @@
-foreach(dir capture velodyne io)
+foreach(dir can capture velodyne smartmicro xsens io)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

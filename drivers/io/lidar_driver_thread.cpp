@@ -1,0 +1,115 @@
+#include "drivers/io/lidar_driver_thread.hpp"
+
+#include <poll.h>
+#include <pthread.h>
+
+#include "drivers/velodyne/velodyne_packet.hpp"
+
+namespace lrodom::drivers::io {
+
+std::unique_ptr<LidarDriverThread> LidarDriverThread::open(const LidarDriverConfig& config,
+                                                           LidarScanRing& ring,
+                                                           std::string& error) {
+  UdpOpenResult data = UdpSocketSource::open(config.data);
+  if (!data.source) {
+    error = data.error;
+    return nullptr;
+  }
+  std::optional<UdpSocketSource> position;
+  if (config.position) {
+    UdpOpenResult opened = UdpSocketSource::open(*config.position);
+    if (!opened.source) {
+      error = opened.error;
+      return nullptr;
+    }
+    position = std::move(opened.source);
+  }
+  return std::unique_ptr<LidarDriverThread>(
+      new LidarDriverThread(config, ring, std::move(*data.source), std::move(position)));
+}
+
+LidarDriverThread::LidarDriverThread(const LidarDriverConfig& config, LidarScanRing& ring,
+                                     UdpSocketSource data, std::optional<UdpSocketSource> position)
+    : config_(config),
+      sink_(ring),
+      data_(std::move(data)),
+      position_(std::move(position)),
+      assembler_(config.assembler, sink_),
+      batch_(std::make_unique<std::array<ReceivedDatagram, kMaxBatch>>()) {}
+
+LidarDriverThread::~LidarDriverThread() { stop(); }
+
+void LidarDriverThread::start() {
+  if (thread_.joinable()) return;
+  stop_requested_.store(false, std::memory_order_relaxed);
+  thread_ = std::thread([this] { run(); });
+  // Names show in top, ps -L and gdb; Linux allows 15 characters.
+  pthread_setname_np(thread_.native_handle(), config_.thread_name.substr(0, 15).c_str());
+}
+
+void LidarDriverThread::stop() {
+  if (!thread_.joinable()) return;
+  stop_requested_.store(true, std::memory_order_relaxed);
+  thread_.join();
+}
+
+LidarDriverStats LidarDriverThread::stats() const {
+  const std::lock_guard lock(stats_mutex_);
+  return shared_stats_;
+}
+
+void LidarDriverThread::run() noexcept {
+  std::array<pollfd, 2> fds{};
+  fds[0] = {data_.fd(), POLLIN, 0};
+  const nfds_t count = position_ ? 2 : 1;
+  if (position_) fds[1] = {position_->fd(), POLLIN, 0};
+  while (!stop_requested_.load(std::memory_order_relaxed)) {
+    ++local_stats_.loop_iterations;
+    const int ready = ::poll(fds.data(), count, config_.poll_timeout_ms);
+    if (ready > 0) {
+      if (fds[0].revents != 0) drain_data();
+      if (count == 2 && fds[1].revents != 0) drain_position();
+    }
+    publish_stats();
+  }
+  assembler_.flush();
+  publish_stats();
+}
+
+void LidarDriverThread::drain_data() noexcept {
+  // Take what is queued now, a batch at a time; poll() decides when to wait again.
+  for (;;) {
+    const ReceiveResult r = data_.receive_batch(*batch_, 0);
+    if (r.status != ReceiveStatus::kOk || r.count == 0) return;
+    for (int i = 0; i < r.count; ++i) {
+      const ReceivedDatagram& d = (*batch_)[static_cast<std::size_t>(i)];
+      assembler_.add_packet(d.bytes(), d.receive_time_ns);
+    }
+    if (r.count < static_cast<int>(kMaxBatch)) return;
+  }
+}
+
+void LidarDriverThread::drain_position() noexcept {
+  const ReceiveResult r = position_->receive_batch(*batch_, 0);
+  if (r.status != ReceiveStatus::kOk) return;
+  for (int i = 0; i < r.count; ++i) {
+    velodyne::PositionPacket p{};
+    if (velodyne::parse_position_packet((*batch_)[static_cast<std::size_t>(i)].bytes(), p) !=
+        velodyne::PacketStatus::kOk) {
+      ++local_stats_.position_malformed;
+      continue;
+    }
+    ++local_stats_.position_packets;
+    local_stats_.last_pps_status = p.pps_status_raw;
+  }
+}
+
+void LidarDriverThread::publish_stats() noexcept {
+  local_stats_.data_socket = data_.counters();
+  if (position_) local_stats_.position_socket = position_->counters();
+  local_stats_.assembler = assembler_.stats();
+  std::unique_lock lock(stats_mutex_, std::try_to_lock);
+  if (lock.owns_lock()) shared_stats_ = local_stats_;
+}
+
+}  // namespace lrodom::drivers::io

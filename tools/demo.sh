@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# The main job for now: build lrodom-inspect and decode the bundled real Velodyne capture, as
+# its product id says and as the VLP-16 its cadence shows, writing every point to a CSV.
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+"$root/tools/setup.sh"
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S "$root" -B "$root/build/release" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  "${launcher[@]}" >/dev/null
+cmake --build "$root/build/release" --target lrodom-inspect -j"$(nproc)"
+
+inspect="$root/build/release/tools/inspect/lrodom-inspect"
+capture="$root/test/data/hdl32e_real_capture.pcap"
+echo
+echo "\$ lrodom-inspect pcap test/data/hdl32e_real_capture.pcap"
+"$inspect" pcap "$capture"
+echo
+echo "\$ lrodom-inspect pcap test/data/hdl32e_real_capture.pcap --model vlp16 --csv build/demo-points.csv"
+"$inspect" pcap "$capture" --model vlp16 --csv "$root/build/demo-points.csv"
