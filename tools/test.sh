@@ -25,19 +25,23 @@ configure() {  # name, cmake args...
   cmake -S "$root" -B "$root/build/$name" -G Ninja -DLRODOM_WERROR=ON "${launcher[@]}" "$@" >/dev/null
 }
 
-# Runs ctest in build/<name> with extra args; adds its counts to the totals.
+# Runs ctest in build/<name> with extra args and adds its counts to the totals. A stage that
+# fails is counted and the next stages still run; the script's exit status reports it.
 run_ctest() {
   local name=$1; shift
   local log="$logs/$name.log" status=0
-  (cd "$root/build/$name" && ctest --output-on-failure -j"$jobs" --timeout 600 "$@") 2>&1 |
-    tee "$log" || status=$?
+  (cd "$root/build/$name" && ctest --output-on-failure --no-tests=error -j"$jobs" --timeout 600 \
+     "$@") 2>&1 | tee "$log" || status=$?
   local total fails skips
   total=$(sed -n 's/.*tests failed out of \([0-9]*\).*/\1/p' "$log" | tail -1)
   fails=$(sed -n 's/.* \([0-9]*\) tests failed out of.*/\1/p' "$log" | tail -1)
   skips=$(grep -c '(Skipped)' "$log" || true)
-  total=${total:-0} fails=${fails:-1}
+  if [[ -z "$total" || -z "$fails" ]]; then  # ctest itself failed: no tests, bad arguments
+    failed=$((failed + 1))
+    return 0
+  fi
+  [[ $status -ne 0 && $fails -eq 0 ]] && fails=1
   passed=$((passed + total - fails - skips)) failed=$((failed + fails)) skipped=$((skipped + skips))
-  return "$status"
 }
 
 stage "optimised build"
@@ -59,14 +63,18 @@ TSAN_OPTIONS=halt_on_error=1 run_ctest tsan -R 'SpscRing'
 stage "fuzz targets, ${fuzz_seconds} s each"
 CC=clang CXX=clang++ configure fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLRODOM_FUZZ=ON
 cmake --build "$root/build/fuzz" -j"$jobs"
+fuzzers=0
 for target in "$root"/build/fuzz/test/fuzz/fuzz_*; do
   [[ -x "$target" && -f "$target" ]] || continue
+  fuzzers=$((fuzzers + 1))
   name=$(basename "$target")
   corpus="$root/build/fuzz/corpus/$name"
   mkdir -p "$corpus"
   seeds="$root/test/fuzz/corpus/$name"
   [[ -d "$seeds" ]] && cp -r "$seeds/." "$corpus/"
-  if (cd "$root/build/fuzz" && "$target" -max_total_time="$fuzz_seconds" -print_final_stats=1 \
+  # -timeout: one input running longer than 10 s is a hang, reported as a failure.
+  if (cd "$root/build/fuzz" && "$target" -max_total_time="$fuzz_seconds" -timeout=10 \
+        -print_final_stats=1 \
         -artifact_prefix="$root/build/fuzz/$name-" "$corpus" >"$logs/$name.log" 2>&1); then
     echo "$name: $(grep -m1 -o 'stat::number_of_executed_units: *[0-9]*' "$logs/$name.log" |
                    grep -o '[0-9]*$') inputs, no crash"
@@ -76,6 +84,10 @@ for target in "$root"/build/fuzz/test/fuzz/fuzz_*; do
     failed=$((failed + 1))
   fi
 done
+
+if [[ $fuzzers -eq 0 ]]; then
+  echo "no fuzz target was built"; failed=$((failed + 1))
+fi
 
 echo
 echo "summary: $passed passed, $failed failed, $skipped skipped"

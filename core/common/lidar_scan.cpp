@@ -18,15 +18,6 @@ void LidarScan::clear() noexcept {
   counters = {};
 }
 
-bool LidarScan::push_back(const LidarPoint& p) noexcept {
-  if (size_ == capacity_) {
-    ++counters.overflow_points;
-    return false;
-  }
-  points_[size_++] = p;
-  return true;
-}
-
 std::span<LidarPoint> LidarScan::grow(std::size_t n) noexcept {
   const std::size_t granted = std::min(n, capacity_ - size_);
   counters.overflow_points += static_cast<std::uint32_t>(n - granted);

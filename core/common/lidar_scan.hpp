@@ -21,20 +21,19 @@ struct LidarScanCounters {
 };
 
 // One revolution of a spinning LiDAR. Storage is allocated once, at construction; clear() and
-// push_back() never allocate, so a scan can live in a ring slot and be refilled forever.
+// grow() never allocate, so a scan can live in a ring slot and be refilled forever. Neither
+// copyable nor movable: a scan moves by copy_from() into storage of its own, never by handing
+// over (and so freeing or allocating) its points on a real-time path.
 class LidarScan {
  public:
   explicit LidarScan(std::size_t capacity);
-  LidarScan(LidarScan&&) noexcept = default;
-  LidarScan& operator=(LidarScan&&) noexcept = default;
+  LidarScan(LidarScan&&) = delete;
+  LidarScan& operator=(LidarScan&&) = delete;
   LidarScan(const LidarScan&) = delete;
   LidarScan& operator=(const LidarScan&) = delete;
 
   // Forgets points and metadata; capacity is kept.
   void clear() noexcept;
-
-  // Appends if there is room; otherwise counts the point as overflow and returns false.
-  bool push_back(const LidarPoint& p) noexcept;
 
   // Appends up to n uninitialised points for the caller to fill; those beyond capacity are
   // counted as overflow. Returns the new points.

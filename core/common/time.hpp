@@ -4,6 +4,7 @@
 // last until the year 2262.
 
 #include <cstdint>
+#include <ctime>
 
 namespace lrodom::core {
 
@@ -15,5 +16,9 @@ inline constexpr TimeNs kNsPerSec = 1'000'000'000;
 inline constexpr TimeNs kNsPerHour = 3'600 * kNsPerSec;
 
 constexpr double to_seconds(TimeNs t) { return static_cast<double>(t) * 1e-9; }
+
+constexpr TimeNs from_timespec(const std::timespec& t) {
+  return static_cast<TimeNs>(t.tv_sec) * kNsPerSec + t.tv_nsec;
+}
 
 }  // namespace lrodom::core

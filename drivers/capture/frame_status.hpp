@@ -18,7 +18,7 @@ enum class FrameStatus : std::uint8_t {
   kMalformedIpv4,        // bad version or IHL, total length below the header, or too long
   kMalformedIpv6,        // bad version, payload length past the frame, broken extension header
   kMalformedUdp,         // UDP header missing, or its length below 8 or past the IP payload
-  kIpv6Fragment,         // dropped: IPv6 reassembly is not implemented (see frame_decoder.hpp)
+  kIpv6Fragment,         // dropped: IPv6 reassembly is not implemented (see ip_decoder.hpp)
 };
 
 constexpr std::string_view to_string(FrameStatus s) {
@@ -47,6 +47,12 @@ constexpr std::string_view to_string(FrameStatus s) {
       return "ipv6 fragment";
   }
   return "unknown";
+}
+
+// Too few bytes for a header: the capture's fault when it cut the record (snapshot length),
+// otherwise the packet's own.
+constexpr FrameStatus short_input(bool record_truncated, FrameStatus malformed) {
+  return record_truncated ? FrameStatus::kTruncated : malformed;
 }
 
 }  // namespace lrodom::drivers::capture

@@ -20,11 +20,6 @@ constexpr std::uint8_t kIpv6Routing = 43;
 constexpr std::uint8_t kIpv6Fragment = 44;
 constexpr std::uint8_t kIpv6DestinationOptions = 60;
 
-// Too few bytes for a header: the capture's fault when it cut the record, else the packet's.
-FrameStatus short_packet(bool record_truncated, FrameStatus malformed) {
-  return record_truncated ? FrameStatus::kTruncated : malformed;
-}
-
 void copy_address(std::span<const std::uint8_t> from, IpAddress& to) {
   std::copy(from.begin(), from.end(), to.bytes.begin());
 }
@@ -46,13 +41,13 @@ FrameStatus decode_ipv4(std::span<const std::uint8_t> bytes, bool record_truncat
                         DecodedFrame& out) noexcept {
   out = DecodedFrame{};
   if (bytes.size() < kIpv4MinHeader) {
-    return short_packet(record_truncated, FrameStatus::kMalformedIpv4);
+    return short_input(record_truncated, FrameStatus::kMalformedIpv4);
   }
   if ((bytes[0] >> 4) != 4) return FrameStatus::kMalformedIpv4;
   const std::size_t header_length = std::size_t{bytes[0] & 0x0Fu} * 4;  // IHL, options included
   if (header_length < kIpv4MinHeader) return FrameStatus::kMalformedIpv4;
   if (bytes.size() < header_length) {
-    return short_packet(record_truncated, FrameStatus::kMalformedIpv4);
+    return short_input(record_truncated, FrameStatus::kMalformedIpv4);
   }
   const std::size_t total_length = load_be16(bytes, 2);
   if (total_length < header_length) return FrameStatus::kMalformedIpv4;
@@ -86,13 +81,13 @@ FrameStatus decode_ipv6(std::span<const std::uint8_t> bytes, bool record_truncat
                         DecodedFrame& out) noexcept {
   out = DecodedFrame{};
   if (bytes.size() < kIpv6Header) {
-    return short_packet(record_truncated, FrameStatus::kMalformedIpv6);
+    return short_input(record_truncated, FrameStatus::kMalformedIpv6);
   }
   if ((bytes[0] >> 4) != 6) return FrameStatus::kMalformedIpv6;
   const std::size_t payload_length = load_be16(bytes, 4);
   if (payload_length == 0) return FrameStatus::kMalformedIpv6;
   if (payload_length > bytes.size() - kIpv6Header) {
-    return short_packet(record_truncated, FrameStatus::kMalformedIpv6);
+    return short_input(record_truncated, FrameStatus::kMalformedIpv6);
   }
   out.ip_version = IpVersion::kV6;
   copy_address(bytes.subspan(8, 16), out.src);

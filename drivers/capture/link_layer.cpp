@@ -21,19 +21,15 @@ bool is_vlan_tag(std::uint16_t ether_type) {
          ether_type == kEtherTypeQinQLegacy;
 }
 
-FrameStatus short_frame(bool record_truncated) {
-  return record_truncated ? FrameStatus::kTruncated : FrameStatus::kMalformedLinkLayer;
-}
-
 // `type_at` is where the header's EtherType sits, `header` where the header ends. Tags follow
 // the header; any number may be stacked, each consuming 4 bytes, so the loop is bounded.
 FrameStatus decode_after_ether_type(std::span<const std::uint8_t> frame, std::size_t type_at,
                                     std::size_t header, bool record_truncated, DecodedFrame& out) {
-  if (frame.size() < header) return short_frame(record_truncated);
+  if (frame.size() < header) return short_input(record_truncated, FrameStatus::kMalformedLinkLayer);
   std::uint16_t ether_type = load_be16(frame, type_at);
   std::size_t at = header;
   while (is_vlan_tag(ether_type)) {
-    if (frame.size() - at < kVlanTag) return short_frame(record_truncated);
+    if (frame.size() - at < kVlanTag) return short_input(record_truncated, FrameStatus::kMalformedLinkLayer);
     ether_type = load_be16(frame, at + 2);
     at += kVlanTag;
   }
@@ -50,7 +46,7 @@ FrameStatus decode_after_ether_type(std::span<const std::uint8_t> frame, std::si
 
 FrameStatus decode_raw_ip(std::span<const std::uint8_t> frame, bool record_truncated,
                           DecodedFrame& out) {
-  if (frame.empty()) return short_frame(record_truncated);
+  if (frame.empty()) return short_input(record_truncated, FrameStatus::kMalformedLinkLayer);
   switch (frame[0] >> 4) {
     case 4:
       return decode_ipv4(frame, record_truncated, out);

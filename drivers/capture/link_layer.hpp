@@ -28,13 +28,6 @@ inline constexpr LinkType kSupportedLinkTypes[] = {LinkType::kEthernet, LinkType
                                                    LinkType::kLinuxSll, LinkType::kIpv4,
                                                    LinkType::kIpv6,     LinkType::kLinuxSll2};
 
-constexpr bool is_supported(LinkType t) {
-  for (LinkType s : kSupportedLinkTypes) {
-    if (s == t) return true;
-  }
-  return false;
-}
-
 constexpr std::string_view to_string(LinkType t) {
   switch (t) {
     case LinkType::kEthernet:

@@ -3,13 +3,36 @@
 #include <poll.h>
 #include <pthread.h>
 
+#include <string>
+
 #include "drivers/velodyne/velodyne_packet.hpp"
 
 namespace lrodom::drivers::io {
+namespace {
+
+// 8 x 64 datagrams: about 0.7 s of VLP-16 data per loop at most.
+constexpr int kMaxBatchesPerLoop = 8;
+
+}  // namespace
 
 std::unique_ptr<LidarDriverThread> LidarDriverThread::open(const LidarDriverConfig& config,
                                                            LidarScanRing& ring,
                                                            std::string& error) {
+  // The producer owns the ring until start(), so it may look at a slot: scans are assembled in
+  // the slots themselves and cannot hold more than a slot does.
+  const core::LidarScan* slot = ring.try_claim();
+  if (slot == nullptr) {
+    error = "lidar: the scan ring has no free slot";
+    return nullptr;
+  }
+  LidarDriverConfig effective = config;
+  if (effective.assembler.scan_capacity == 0) {
+    effective.assembler.scan_capacity = slot->capacity();
+  } else if (effective.assembler.scan_capacity > slot->capacity()) {
+    error = "lidar: scan capacity " + std::to_string(effective.assembler.scan_capacity) +
+            " exceeds the ring's slots (" + std::to_string(slot->capacity()) + " points)";
+    return nullptr;
+  }
   UdpOpenResult data = UdpSocketSource::open(config.data);
   if (!data.source) {
     error = data.error;
@@ -25,7 +48,7 @@ std::unique_ptr<LidarDriverThread> LidarDriverThread::open(const LidarDriverConf
     position = std::move(opened.source);
   }
   return std::unique_ptr<LidarDriverThread>(
-      new LidarDriverThread(config, ring, std::move(*data.source), std::move(position)));
+      new LidarDriverThread(effective, ring, std::move(*data.source), std::move(position)));
 }
 
 LidarDriverThread::LidarDriverThread(const LidarDriverConfig& config, LidarScanRing& ring,
@@ -77,8 +100,9 @@ void LidarDriverThread::run() noexcept {
 }
 
 void LidarDriverThread::drain_data() noexcept {
-  // Take what is queued now, a batch at a time; poll() decides when to wait again.
-  for (;;) {
+  // Take what is queued, a batch at a time, but at most kMaxBatchesPerLoop: under a flood the
+  // loop must still come round to the stop flag, the position socket and the stats.
+  for (int batch = 0; batch < kMaxBatchesPerLoop; ++batch) {
     const ReceiveResult r = data_.receive_batch(*batch_, 0);
     if (r.status != ReceiveStatus::kOk || r.count == 0) return;
     for (int i = 0; i < r.count; ++i) {

@@ -41,8 +41,9 @@ struct LidarDriverStats {
 
 class LidarDriverThread {
  public:
-  // Opens the sockets; the ring's slots must hold at least assembler.scan_capacity points (0:
-  // the model's worst case). Returns nullptr and sets `error` when a socket cannot be opened.
+  // Opens the sockets. Scans are assembled in the ring's slots (all of one capacity), so
+  // assembler.scan_capacity must not exceed it; 0 takes the slots' capacity. Returns nullptr
+  // and sets `error` when that does not hold or a socket cannot be opened.
   static std::unique_ptr<LidarDriverThread> open(const LidarDriverConfig& config,
                                                  LidarScanRing& ring, std::string& error);
   ~LidarDriverThread();

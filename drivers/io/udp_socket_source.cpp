@@ -19,9 +19,11 @@ namespace lrodom::drivers::io {
 // (at the caller's payload buffers and at this block), so moving the source never leaves a stale
 // pointer behind.
 struct UdpSocketSource::Scratch {
-  // Room for the one control message the source asks for, aligned as the kernel writes it.
+  // Room for the two control messages the source asks for (receive time, drop counter),
+  // aligned as the kernel writes them.
   struct alignas(cmsghdr) Control {
-    std::array<std::uint8_t, CMSG_SPACE(sizeof(timespec))> bytes;
+    std::array<std::uint8_t, CMSG_SPACE(sizeof(timespec)) + CMSG_SPACE(sizeof(std::uint32_t))>
+        bytes;
   };
   std::array<mmsghdr, kMaxBatch> headers{};
   std::array<iovec, kMaxBatch> iovecs{};
@@ -68,26 +70,33 @@ UdpSocketInfo read_info(int fd) noexcept {
   return info;
 }
 
-core::TimeNs to_time_ns(const timespec& t) noexcept {
-  return static_cast<core::TimeNs>(t.tv_sec) * core::kNsPerSec + t.tv_nsec;
-}
+struct ControlData {
+  std::optional<core::TimeNs> receive_time;  // SCM_TIMESTAMPNS
+  std::optional<std::uint32_t> dropped;      // SO_RXQ_OVFL: the socket's drops so far
+};
 
-std::optional<core::TimeNs> kernel_receive_time(msghdr& header) noexcept {
+ControlData read_control(msghdr& header) noexcept {
+  ControlData data;
   for (cmsghdr* c = CMSG_FIRSTHDR(&header); c != nullptr; c = CMSG_NXTHDR(&header, c)) {
-    if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMPNS &&
-        c->cmsg_len >= CMSG_LEN(sizeof(timespec))) {
+    if (c->cmsg_level != SOL_SOCKET) continue;
+    // CMSG_DATA need not be aligned for the payload type, hence memcpy.
+    if (c->cmsg_type == SCM_TIMESTAMPNS && c->cmsg_len >= CMSG_LEN(sizeof(timespec))) {
       timespec t{};
-      std::memcpy(&t, CMSG_DATA(c), sizeof(t));  // CMSG_DATA need not be aligned for timespec
-      return to_time_ns(t);
+      std::memcpy(&t, CMSG_DATA(c), sizeof(t));
+      data.receive_time = core::from_timespec(t);
+    } else if (c->cmsg_type == SO_RXQ_OVFL && c->cmsg_len >= CMSG_LEN(sizeof(std::uint32_t))) {
+      std::uint32_t dropped = 0;
+      std::memcpy(&dropped, CMSG_DATA(c), sizeof(dropped));
+      data.dropped = dropped;
     }
   }
-  return std::nullopt;
+  return data;
 }
 
 core::TimeNs realtime_now() noexcept {
   timespec t{};
   ::clock_gettime(CLOCK_REALTIME, &t);
-  return to_time_ns(t);
+  return core::from_timespec(t);
 }
 
 }  // namespace
@@ -149,6 +158,10 @@ UdpOpenResult UdpSocketSource::open(const UdpSourceConfig& config) {
   }
   if (!set_int_option(fd, SOL_SOCKET, SO_TIMESTAMPNS, 1)) {
     return os_failure("setsockopt SO_TIMESTAMPNS", errno);
+  }
+  // The kernel then reports how many datagrams it dropped for want of buffer space.
+  if (!set_int_option(fd, SOL_SOCKET, SO_RXQ_OVFL, 1)) {
+    return os_failure("setsockopt SO_RXQ_OVFL", errno);
   }
 
   UdpSocketInfo info;
@@ -279,7 +292,9 @@ ReceiveResult UdpSocketSource::receive_batch(std::span<ReceivedDatagram> out,
     ReceivedDatagram& datagram = out[i];
     datagram.length = static_cast<std::uint16_t>(message.msg_len);
     datagram.truncated = (message.msg_hdr.msg_flags & MSG_TRUNC) != 0;
-    const std::optional<core::TimeNs> kernel_time = kernel_receive_time(message.msg_hdr);
+    const ControlData control = read_control(message.msg_hdr);
+    const std::optional<core::TimeNs>& kernel_time = control.receive_time;
+    if (control.dropped) counters_.kernel_dropped = *control.dropped;
     datagram.kernel_timestamp = kernel_time.has_value();
     if (!kernel_time && !read_time) read_time = realtime_now();
     datagram.receive_time_ns = kernel_time ? *kernel_time : *read_time;

@@ -40,8 +40,9 @@ struct UdpSourceConfig {
   // (754 packets/s), so a stalled reader loses nothing for that long.
   int receive_buffer_bytes = 4 * 1024 * 1024;
   // SO_REUSEADDR: a second reader (a debugging tool) may bind the same port; broadcast and
-  // multicast datagrams reach both, a unicast datagram reaches only one of them.
-  bool reuse_address = true;
+  // multicast datagrams reach both, but a unicast datagram reaches only the last one bound, so
+  // the daemon leaves it off and a tool that wants to listen alongside turns it on.
+  bool reuse_address = false;
 };
 
 // What the socket really got, read back from the kernel after opening.
@@ -89,6 +90,9 @@ struct UdpSourceCounters {
   std::uint64_t datagrams = 0;
   std::uint64_t batches = 0;  // recvmmsg calls that returned at least one datagram
   std::uint64_t truncated = 0;
+  // Datagrams the kernel dropped because the receive buffer was full (SO_RXQ_OVFL): the count
+  // the last datagram read carried, i.e. the drops before it was queued.
+  std::uint64_t kernel_dropped = 0;
   std::uint64_t without_kernel_timestamp = 0;  // stamped with CLOCK_REALTIME at read time instead
   std::uint64_t timeouts = 0;
   std::uint64_t interrupted = 0;

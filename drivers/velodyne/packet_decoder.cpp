@@ -1,6 +1,9 @@
 #include "drivers/velodyne/packet_decoder.hpp"
 
 #include <cmath>
+#include <numbers>
+
+#include "drivers/velodyne/azimuth.hpp"
 
 namespace lrodom::drivers::velodyne {
 namespace {
@@ -8,7 +11,6 @@ namespace {
 using core::EchoKind;
 using core::ReturnMode;
 
-constexpr int kCdegPerTurn = 36000;
 // Between two blocks the head turns 0.17 deg (HDL-32E at 10 Hz) to 0.8 deg (VLP-16 at 20 Hz);
 // a larger step means a corrupt or reordered azimuth, so interpolation is skipped for it.
 constexpr int kMaxBlockAdvanceCdeg = 300;
@@ -24,20 +26,13 @@ const AzimuthTable& azimuth_table() {
   static const AzimuthTable table = [] {
     AzimuthTable t{};
     for (int i = 0; i < kCdegPerTurn; ++i) {
-      const double rad = static_cast<double>(i) * (3.14159265358979323846 / 18000.0);
+      const double rad = static_cast<double>(i) * (std::numbers::pi / 18000.0);
       t.cos_az[static_cast<std::size_t>(i)] = static_cast<float>(std::cos(rad));
       t.sin_az[static_cast<std::size_t>(i)] = static_cast<float>(std::sin(rad));
     }
     return t;
   }();
   return table;
-}
-
-// Brings an azimuth that is at most one turn off back into 0..35999 without a division.
-int wrap_once(int a) {
-  if (a < 0) return a + kCdegPerTurn;
-  if (a >= kCdegPerTurn) return a - kCdegPerTurn;
-  return a;
 }
 
 // Azimuth advance from block `from` to block `to` of the same packet, if plausible.

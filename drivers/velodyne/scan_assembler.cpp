@@ -5,23 +5,26 @@
 #include <stdexcept>
 #include <string>
 
+#include "drivers/velodyne/azimuth.hpp"
+
 namespace lrodom::drivers::velodyne {
 namespace {
 
 using core::TimeNs;
 
-constexpr int kCdegPerTurn = 36000;
-constexpr int kHalfTurnCdeg = kCdegPerTurn / 2;
 // A packet counts as lost when the next one arrives this many nominal periods late.
 constexpr double kGapFactor = 1.5;
 // Before the head speed is measured, a scan that starts more than this past the cut is partial.
 constexpr int kDefaultPartialThresholdCdeg = 1000;
+// A packet up to this many periods older than its predecessor is a reordering, not a clock step;
+// and it takes this many older packets in a row to believe the clock stepped back.
+constexpr TimeNs kReorderPeriods = 2;
+constexpr std::uint32_t kClockStepConfirmation = 3;
+constexpr std::uint32_t kUsPerHour = 3'600'000'000u;
 // Point time offsets are 32-bit nanoseconds.
 constexpr TimeNs kMaxScanDurationLimitNs = 4 * core::kNsPerSec;
 // The slowest rotation the sensors support (300 rpm) bounds the points per revolution.
 constexpr double kSlowestRevolutionUs = 200'000.0;
-
-int wrap_cdeg(int a) { return ((a % kCdegPerTurn) + kCdegPerTurn) % kCdegPerTurn; }
 
 TimeNs floor_div(TimeNs a, TimeNs b) { return a / b - ((a % b != 0) && ((a < 0) != (b < 0))); }
 
@@ -42,10 +45,7 @@ std::size_t ScanAssembler::worst_case_points(core::LidarModel model) noexcept {
   const ModelSpec* spec = find_model_spec(model);
   if (spec == nullptr) {
     std::size_t most = 0;
-    for (auto m : {core::LidarModel::kVlp16, core::LidarModel::kPuckHiRes,
-                   core::LidarModel::kHdl32e, core::LidarModel::kVlp32c}) {
-      most = std::max(most, worst_case_points(m));
-    }
+    for (auto m : kSupportedModels) most = std::max(most, worst_case_points(m));
     return most;
   }
   // Dual return carries the most points per second: 384 returns every 6 block durations.
@@ -72,7 +72,7 @@ ScanAssembler::ScanAssembler(const ScanAssemblerConfig& config, ScanSink& sink)
   if (config.model && find_model_spec(*config.model) == nullptr) {
     throw std::invalid_argument("model: unknown is not a decodable model");
   }
-  cut_cdeg_ = wrap_cdeg(cut_cdeg_);
+  cut_cdeg_ = wrap_once(cut_cdeg_);
 }
 
 PacketStatus ScanAssembler::add_packet(std::span<const std::uint8_t> payload,
@@ -90,10 +90,25 @@ PacketStatus ScanAssembler::add_packet(std::span<const std::uint8_t> payload,
     return selected;
   }
   const TimeNs t = packet_time(packet_, receive_time);
-  if (last_packet_time_ && t <= *last_packet_time_) {
-    ++stats_.out_of_order;
-    return PacketStatus::kOk;
+  if (last_packet_time_) {
+    const TimeNs step = t - *last_packet_time_;
+    if (step <= 0) {
+      // A stray old packet is dropped; several in a row mean the sensor clock stepped back
+      // (PPS lock gained, a reboot), and the timeline restarts.
+      const bool stepped_back = step < -kReorderPeriods * period_ns() &&
+                                ++packets_behind_ >= kClockStepConfirmation;
+      if (!stepped_back) {
+        ++stats_.out_of_order;
+        return PacketStatus::kOk;
+      }
+      restart_timeline();
+    } else if (step > config_.max_scan_duration_ns) {
+      // Forward by more than a revolution may last: an outage or a clock step; either way no
+      // revolution can span it.
+      restart_timeline();
+    }
   }
+  packets_behind_ = 0;
   note_gap(t);
   last_packet_time_ = t;
   last_packet_first_cdeg_ = packet_.blocks[0].azimuth_cdeg;
@@ -139,7 +154,10 @@ PacketStatus ScanAssembler::select_model(const DataPacket& packet) noexcept {
   if (spec_ != nullptr && (spec != spec_ || mode != mode_)) {
     // One scan never mixes geometries or echo layouts.
     ++stats_.model_changes;
-    if (scan_ != nullptr) close_scan();
+    if (scan_ != nullptr) {
+      scan_->partial = true;
+      close_scan();
+    }
     rate_cdeg_per_ns_ = 0.0;
   }
   spec_ = spec;
@@ -147,22 +165,39 @@ PacketStatus ScanAssembler::select_model(const DataPacket& packet) noexcept {
   return PacketStatus::kOk;
 }
 
+TimeNs ScanAssembler::period_ns() const noexcept {
+  return static_cast<TimeNs>(packet_duration_us(*spec_, mode_) * 1000.0);
+}
+
 TimeNs ScanAssembler::packet_time(const DataPacket& packet, TimeNs receive_time) noexcept {
-  const auto duration_ns = static_cast<TimeNs>(packet_duration_us(*spec_, mode_) * 1000.0);
-  if (config_.time_source == PacketTimeSource::kReceive) return receive_time - duration_ns;
-  if (packet.timestamp_us >= 3'600'000'000u) {
-    ++stats_.bad_timestamp;
-    return receive_time - duration_ns;
+  const bool sensor_time_usable =
+      config_.time_source == PacketTimeSource::kSensorTopOfHour && packet.timestamp_us < kUsPerHour;
+  if (sensor_time_usable) return join_top_of_hour(packet.timestamp_us, receive_time);
+  if (config_.time_source == PacketTimeSource::kSensorTopOfHour) ++stats_.bad_timestamp;
+  const TimeNs t = receive_time - period_ns();
+  // Datagrams read in one batch without kernel timestamps share one read time; the sensor sent
+  // them one period apart.
+  if (last_packet_time_ && t <= *last_packet_time_) return *last_packet_time_ + period_ns();
+  return t;
+}
+
+void ScanAssembler::restart_timeline() noexcept {
+  ++stats_.time_jumps;
+  if (scan_ != nullptr) {
+    scan_->partial = true;
+    close_scan();
   }
-  return join_top_of_hour(packet.timestamp_us, receive_time);
+  last_packet_time_.reset();
+  pending_gap_ = false;
 }
 
 void ScanAssembler::note_gap(TimeNs packet_start) noexcept {
   if (!last_packet_time_) return;
-  const double period_ns = packet_duration_us(*spec_, mode_) * 1000.0;
+  const auto period = static_cast<double>(period_ns());
   const auto dt = static_cast<double>(packet_start - *last_packet_time_);
-  if (dt > kGapFactor * period_ns) {
-    const auto missing = static_cast<std::uint32_t>(std::max(1.0, std::round(dt / period_ns) - 1));
+  if (dt > kGapFactor * period) {
+    // dt is at most max_scan_duration_ns (4 s at most), so this fits easily.
+    const auto missing = static_cast<std::uint32_t>(std::max(1.0, std::round(dt / period) - 1));
     ++stats_.gaps;
     stats_.missing_packets += missing;
     pending_gap_ = true;
@@ -170,7 +205,7 @@ void ScanAssembler::note_gap(TimeNs packet_start) noexcept {
     return;
   }
   // Head speed from consecutive packets only: across a hole the azimuth may have wrapped.
-  const int advance = wrap_cdeg(packet_.blocks[0].azimuth_cdeg - last_packet_first_cdeg_);
+  const int advance = wrap_once(packet_.blocks[0].azimuth_cdeg - last_packet_first_cdeg_);
   if (advance < kHalfTurnCdeg) {
     const double rate = advance / dt;
     rate_cdeg_per_ns_ = rate_cdeg_per_ns_ == 0.0 ? rate : 0.9 * rate_cdeg_per_ns_ + 0.1 * rate;
@@ -185,11 +220,12 @@ int ScanAssembler::past_cut(std::uint16_t firing_cdeg) const noexcept {
 bool ScanAssembler::crosses_cut(int cur, TimeNs t) const noexcept {
   const int prev = last_past_cut_cdeg_;
   const int forward = cur >= prev ? cur - prev : cur - prev + kCdegPerTurn;
-  if (pending_gap_ && rate_cdeg_per_ns_ > 0.0) {
-    // Across a hole the azimuth alone is ambiguous: count the whole turns the measured head
-    // speed says went by.
-    const double travelled = rate_cdeg_per_ns_ * static_cast<double>(t - last_point_time_);
-    if (std::round((travelled - forward) / kCdegPerTurn) >= 1.0) return true;
+  const auto quiet = static_cast<double>(t - last_point_time_);
+  if (rate_cdeg_per_ns_ > 0.0 && quiet > kGapFactor * static_cast<double>(period_ns())) {
+    // After a hole (or packets without a single echo) the azimuth alone is ambiguous: the head
+    // speed says how far it really went, whole turns included.
+    const double travelled = rate_cdeg_per_ns_ * quiet;
+    return cur < prev || std::round((travelled - forward) / kCdegPerTurn) >= 1.0;
   }
   // A small backward step (rounding, jitter between packets) is not a wrap.
   return cur < prev && forward < kHalfTurnCdeg;

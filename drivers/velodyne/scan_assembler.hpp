@@ -54,7 +54,10 @@ struct ScanAssemblerStats {
   std::uint64_t product_mismatch = 0;   // decoded as the configured model despite its product id
   std::uint64_t model_changes = 0;      // model or return mode changed mid-stream
   std::uint64_t bad_timestamp = 0;      // top-of-hour field >= one hour; receive time used
-  std::uint64_t out_of_order = 0;       // packets not newer than their predecessor, dropped
+  std::uint64_t out_of_order = 0;       // not newer than their predecessor, dropped
+  // The sensor clock stepped back (3 older packets in a row) or forward past
+  // max_scan_duration_ns: the open scan closes, partial, and a new timeline starts.
+  std::uint64_t time_jumps = 0;
   std::uint64_t gaps = 0;               // holes in the packet stream
   std::uint64_t missing_packets = 0;    // packets estimated lost in those holes
   std::uint64_t scans_published = 0;
@@ -86,6 +89,9 @@ class ScanAssembler {
   // The model and return mode of the last decoded packet.
   core::LidarModel model() const noexcept { return spec_ ? spec_->model : core::LidarModel::kUnknown; }
   core::ReturnMode return_mode() const noexcept { return mode_; }
+  // The head's speed measured from consecutive packets, in revolutions per second (0 until two
+  // consecutive packets have been seen).
+  double rotation_rate_hz() const noexcept { return rate_cdeg_per_ns_ * 1e9 / 36000.0; }
   // Firing time of the last accepted packet's first block, if any.
   std::optional<core::TimeNs> last_packet_time() const noexcept { return last_packet_time_; }
   // The points-per-scan capacity in use.
@@ -96,7 +102,9 @@ class ScanAssembler {
 
  private:
   PacketStatus select_model(const DataPacket& packet) noexcept;
+  core::TimeNs period_ns() const noexcept;  // nominal packet period of the current model/mode
   core::TimeNs packet_time(const DataPacket& packet, core::TimeNs receive_time) noexcept;
+  void restart_timeline() noexcept;
   void note_gap(core::TimeNs packet_start) noexcept;
   // Distributes the decoded returns of the current packet over scans.
   void append_returns(core::TimeNs packet_start) noexcept;
@@ -127,6 +135,7 @@ class ScanAssembler {
   int last_past_cut_cdeg_ = 0;          // past_cut() of the last point appended
   core::TimeNs last_point_time_ = 0;
   std::uint64_t scan_packet_mark_ = 0;  // data_packets value last counted in the open scan
+  std::uint32_t packets_behind_ = 0;     // consecutive packets older than the timeline
   bool pending_gap_ = false;            // a hole was seen just before the current packet
   std::uint32_t pending_missing_ = 0;
   double rate_cdeg_per_ns_ = 0.0;       // head speed, smoothed; 0 = not yet measured

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 #include <string>
 
@@ -25,7 +26,7 @@ constexpr std::uint32_t kVlp32BlockNs = 55'296;
 
 // Fills the fields derived from the elevation and azimuth-offset tables.
 ModelSpec with_derived_tables(ModelSpec s) {
-  constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+  constexpr double kDegToRad = std::numbers::pi / 180.0;
   std::array<std::uint8_t, 32> order{};
   std::iota(order.begin(), order.begin() + s.lasers, std::uint8_t{0});
   std::stable_sort(order.begin(), order.begin() + s.lasers, [&](std::uint8_t a, std::uint8_t b) {
@@ -123,8 +124,8 @@ const ModelSpec* find_model_spec(LidarModel model) noexcept {
 }
 
 LidarModel model_from_product_id(std::uint8_t product_id) noexcept {
-  for (const ModelSpec* s : {&kVlp16, &kPuckHiRes, &kHdl32e, &kVlp32c}) {
-    if (s->product_id == product_id) return s->model;
+  for (LidarModel m : kSupportedModels) {
+    if (find_model_spec(m)->product_id == product_id) return m;
   }
   return LidarModel::kUnknown;
 }

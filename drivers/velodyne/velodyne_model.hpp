@@ -40,6 +40,10 @@ struct ModelSpec {
   }
 };
 
+inline constexpr core::LidarModel kSupportedModels[] = {
+    core::LidarModel::kVlp16, core::LidarModel::kPuckHiRes, core::LidarModel::kHdl32e,
+    core::LidarModel::kVlp32c};
+
 // The spec of a model, or nullptr for kUnknown.
 const ModelSpec* find_model_spec(core::LidarModel model) noexcept;
 

@@ -15,7 +15,8 @@ namespace vd = lrodom::drivers::velodyne;
 
 class CheckingSink : public vd::ScanSink {
  public:
-  LidarScan* begin_scan() noexcept override { return refuse_ ? nullptr : &scan_; }
+  // Every third scan finds the sink full, so the assembler's scratch path is exercised too.
+  LidarScan* begin_scan() noexcept override { return ++begun_ % 3 == 0 ? nullptr : &scan_; }
   void publish_scan() noexcept override {
     // Invariants every published scan keeps, whatever the input.
     for (std::size_t i = 1; i < scan_.size(); ++i) {
@@ -23,12 +24,11 @@ class CheckingSink : public vd::ScanSink {
     }
     if (scan_.size() > scan_.capacity()) __builtin_trap();
     if (!scan_.empty() && scan_.point_time(scan_.size() - 1) != scan_.end_ns) __builtin_trap();
-    refuse_ = !refuse_ && (scan_.size() % 7 == 0);
   }
 
  private:
   LidarScan scan_{4096};
-  bool refuse_ = false;
+  unsigned begun_ = 0;
 };
 
 }  // namespace

@@ -21,11 +21,7 @@ using core::TimeNs;
 
 struct ScanRecord {
   std::size_t points;
-  double duration_s;
-  double azimuth_covered_deg;
   bool partial;
-  std::uint32_t gaps;
-  std::uint32_t missing_packets;
 };
 
 // Collects per-scan facts and, when asked, writes every point as a CSV row.
@@ -37,13 +33,7 @@ class ReportingSink : public vd::ScanSink {
   LidarScan* begin_scan() noexcept override { return &scan_; }
   void publish_scan() noexcept override {
     const auto pts = scan_.points();
-    double covered = 0;
-    if (!pts.empty()) {
-      const int span = pts.back().azimuth_cdeg - pts.front().azimuth_cdeg;
-      covered = (span < 0 ? span + 36000 : span) / 100.0;
-    }
-    records.push_back({pts.size(), core::to_seconds(scan_.end_ns - scan_.start_ns), covered,
-                       scan_.partial, scan_.counters.gaps, scan_.counters.missing_packets});
+    records.push_back({pts.size(), scan_.partial});
     if (csv_ == nullptr) return;
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const auto& p = pts[i];
@@ -83,8 +73,7 @@ void print_counters(std::FILE* out, const char* title,
 // Models whose packet period matches the observed cadence within 5 percent.
 std::string models_matching(double period_us, core::ReturnMode mode) {
   std::string names;
-  for (auto m : {core::LidarModel::kVlp16, core::LidarModel::kPuckHiRes, core::LidarModel::kHdl32e,
-                 core::LidarModel::kVlp32c}) {
+  for (auto m : vd::kSupportedModels) {
     const double nominal = vd::packet_duration_us(*vd::find_model_spec(m), mode);
     if (std::abs(period_us - nominal) < 0.05 * nominal) {
       if (!names.empty()) names += ", ";
@@ -107,6 +96,7 @@ void report_lidar(std::FILE* out, const vd::ScanAssembler& assembler,
                   {"unknown_product", s.unknown_product},
                   {"unknown_return_mode", s.unknown_return_mode},
                   {"out_of_order", s.out_of_order}});
+  print_counters(out, "timeline restarted", {{"time_jumps", s.time_jumps}});
   print_counters(out, "noted",
                  {{"product_mismatch", s.product_mismatch},
                   {"model_changes", s.model_changes},
@@ -135,12 +125,8 @@ void report_lidar(std::FILE* out, const vd::ScanAssembler& assembler,
   std::size_t complete = 0;
   std::vector<double> sizes;
   std::vector<double> complete_sizes;
-  double covered = 0;
-  double duration = 0;
   for (const ScanRecord& r : scans) {
     sizes.push_back(static_cast<double>(r.points));
-    covered += r.azimuth_covered_deg;
-    duration += r.duration_s;
     if (!r.partial) {
       ++complete;
       complete_sizes.push_back(static_cast<double>(r.points));
@@ -151,8 +137,7 @@ void report_lidar(std::FILE* out, const vd::ScanAssembler& assembler,
   const Spread pts = spread_of(complete == 0 ? sizes : complete_sizes);
   std::fprintf(out, "  points per %s scan: min %.0f, median %.0f, max %.0f\n",
                complete > 0 ? "complete" : "partial", pts.min, pts.median, pts.max);
-  if (duration > 0) {
-    const double hz = covered / 360.0 / duration;
+  if (const double hz = assembler.rotation_rate_hz(); hz > 0) {
     std::fprintf(out, "  rotation rate: %.2f Hz (%.0f rpm)\n", hz, hz * 60.0);
   }
   std::fprintf(out, "  gaps: %llu (%llu packets missing), invalid returns (no echo): %llu\n",

@@ -56,8 +56,8 @@ int run_pcap(int argc, char** argv) {
       const char* text = value();
       char* end = nullptr;
       options.cut_azimuth_deg = std::strtod(text, &end);
-      if (end == text || *end != '\0' || options.cut_azimuth_deg < 0 ||
-          options.cut_azimuth_deg >= 360) {
+      if (end == text || *end != '\0' ||
+          !(options.cut_azimuth_deg >= 0 && options.cut_azimuth_deg < 360)) {  // NaN fails too
         fail(std::string("--cut-azimuth: ") + text + " is not an azimuth in [0, 360)");
       }
     } else if (arg == "--csv") {

@@ -9,12 +9,20 @@ LidarPoint point(float x, std::uint32_t t) {
   return LidarPoint{x, 0.0f, 0.0f, 1.0f, t, 0, 0, EchoKind::kStrongest};
 }
 
+// Appends one point; false when the scan was full.
+bool append(LidarScan& scan, const LidarPoint& p) {
+  const auto room = scan.grow(1);
+  if (room.empty()) return false;
+  room[0] = p;
+  return true;
+}
+
 TEST(LidarScan, FixedCapacityCountsOverflow) {
   LidarScan scan(3);
-  EXPECT_TRUE(scan.push_back(point(1, 0)));
-  EXPECT_TRUE(scan.push_back(point(2, 10)));
-  EXPECT_TRUE(scan.push_back(point(3, 20)));
-  EXPECT_FALSE(scan.push_back(point(4, 30)));
+  EXPECT_TRUE(append(scan, point(1, 0)));
+  EXPECT_TRUE(append(scan, point(2, 10)));
+  EXPECT_TRUE(append(scan, point(3, 20)));
+  EXPECT_FALSE(append(scan, point(4, 30)));
   EXPECT_EQ(scan.size(), 3u);
   EXPECT_EQ(scan.counters.overflow_points, 1u);
   EXPECT_EQ(scan.points()[2].x, 3.0f);
@@ -22,7 +30,7 @@ TEST(LidarScan, FixedCapacityCountsOverflow) {
 
 TEST(LidarScan, ClearKeepsCapacityAndStorage) {
   LidarScan scan(2);
-  scan.push_back(point(1, 0));
+  append(scan, point(1, 0));
   const LidarPoint* storage = scan.points().data();
   scan.start_ns = 5;
   scan.partial = true;
@@ -31,13 +39,13 @@ TEST(LidarScan, ClearKeepsCapacityAndStorage) {
   EXPECT_EQ(scan.capacity(), 2u);
   EXPECT_EQ(scan.start_ns, 0);
   EXPECT_FALSE(scan.partial);
-  scan.push_back(point(9, 0));
+  append(scan, point(9, 0));
   EXPECT_EQ(scan.points().data(), storage);
 }
 
 TEST(LidarScan, GrowHandsOutRoomAndCountsTheRest) {
   LidarScan scan(5);
-  scan.push_back(point(1, 0));
+  append(scan, point(1, 0));
   auto first = scan.grow(3);
   ASSERT_EQ(first.size(), 3u);
   for (auto& p : first) p = point(2, 1);
@@ -51,13 +59,13 @@ TEST(LidarScan, GrowHandsOutRoomAndCountsTheRest) {
 TEST(LidarScan, PointTimeIsStartPlusOffset) {
   LidarScan scan(1);
   scan.start_ns = 1'000'000'000'000;
-  scan.push_back(point(1, 55'296));
+  append(scan, point(1, 55'296));
   EXPECT_EQ(scan.point_time(0), 1'000'000'055'296);
 }
 
 TEST(LidarScan, CopyIntoSmallerScanTruncatesAndCounts) {
   LidarScan big(4);
-  for (std::uint32_t i = 0; i < 4; ++i) big.push_back(point(static_cast<float>(i), i));
+  for (std::uint32_t i = 0; i < 4; ++i) append(big, point(static_cast<float>(i), i));
   big.sequence = 7;
   big.model = LidarModel::kVlp16;
   LidarScan small(2);

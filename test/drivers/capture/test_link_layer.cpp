@@ -199,8 +199,6 @@ TEST(LinkLayer, UnsupportedLinkType) {
   EXPECT_EQ(decode(static_cast<LinkType>(105), test::ethernet(0x0800, kIpv4UdpPacket), f),
             FrameStatus::kUnsupportedLinkType);
   EXPECT_EQ(f.protocol, 0);
-  EXPECT_FALSE(is_supported(static_cast<LinkType>(105)));
-  EXPECT_TRUE(is_supported(LinkType::kLinuxSll2));
   EXPECT_EQ(to_string(static_cast<LinkType>(0)), "unsupported");
 }
 

@@ -26,8 +26,7 @@ UdpSourceConfig loopback_config() {
 }
 
 TEST(UdpSocketSourceOpen, BindConflictWithoutReuseNamesEndpointAndStep) {
-  UdpSourceConfig config = loopback_config();
-  config.reuse_address = false;
+  UdpSourceConfig config = loopback_config();  // reuse_address is off by default
   const UdpOpenResult first = UdpSocketSource::open(config);
   ASSERT_TRUE(first.source) << first.error;
   config.port = first.source->info().local_port;
@@ -39,9 +38,10 @@ TEST(UdpSocketSourceOpen, BindConflictWithoutReuseNamesEndpointAndStep) {
 }
 
 TEST(UdpSocketSourceOpen, ReuseLetsTwoReadersBindOnePort) {
-  const UdpOpenResult first = UdpSocketSource::open(loopback_config());
-  ASSERT_TRUE(first.source) << first.error;
   UdpSourceConfig config = loopback_config();
+  config.reuse_address = true;
+  const UdpOpenResult first = UdpSocketSource::open(config);
+  ASSERT_TRUE(first.source) << first.error;
   config.port = first.source->info().local_port;
   const UdpOpenResult second = UdpSocketSource::open(config);
   ASSERT_TRUE(second.source) << second.error;
@@ -107,6 +107,7 @@ TEST(UdpSocketSourceOpen, ReceiveBufferAboveRmemMaxIsForcedOrReportedClamped) {
 
 TEST(UdpSocketSourceOpen, JoinsMulticastGroupOnLoopbackForTwoReaders) {
   UdpSourceConfig config;
+  config.reuse_address = true;
   config.multicast_group = "239.255.23.68";
   config.multicast_interface_address = "127.0.0.1";
   UdpOpenResult first = UdpSocketSource::open(config);

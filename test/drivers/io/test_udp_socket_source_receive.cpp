@@ -168,5 +168,33 @@ TEST(UdpSocketSourceReceive, ReaderLoopSeesStopRequestWithinItsTimeout) {
   EXPECT_EQ(source.counters().datagrams, 5u);
 }
 
+TEST(UdpSocketSourceReceive, KernelDropsOnAFullBufferAreCounted) {
+  UdpSourceConfig config;
+  config.bind_address = "127.0.0.1";
+  config.receive_buffer_bytes = 4096;  // the kernel's minimum: a few datagrams fit
+  UdpOpenResult opened = UdpSocketSource::open(config);
+  ASSERT_TRUE(opened.source) << opened.error;
+  UdpSocketSource& source = *opened.source;
+  UdpSender sender;
+  constexpr std::size_t kSent = 200;
+  for (std::size_t i = 0; i < kSent; ++i) {
+    ASSERT_EQ(sender.send_to("127.0.0.1", source.info().local_port,
+                             pattern(1206, static_cast<std::uint8_t>(i))),
+              0);
+  }
+  std::vector<ReceivedDatagram> batch(kMaxBatch);
+  while (source.receive_batch(batch, 200).status == ReceiveStatus::kOk) {
+  }
+  // The kernel stamps each datagram with the drops before it was queued, so the ones queued
+  // before the buffer filled say nothing; the next datagram tells.
+  ASSERT_EQ(sender.send_to("127.0.0.1", source.info().local_port, pattern(1206, 0)), 0);
+  ASSERT_EQ(receive_n(source, 1).datagrams.size(), 1u);
+  const std::uint64_t received = source.counters().datagrams;
+  // Nothing was read while 200 x 1206 bytes arrived: most were dropped, and every datagram is
+  // either received or counted as dropped.
+  EXPECT_GT(source.counters().kernel_dropped, 0u);
+  EXPECT_EQ(received + source.counters().kernel_dropped, kSent + 1);
+}
+
 }  // namespace
 }  // namespace lrodom::drivers::io

@@ -180,6 +180,93 @@ TEST(ScanAssembler, LossLongerThanARevolutionNeverMergesTurns) {
   }
 }
 
+TEST(ScanAssembler, LossOfMoreThanHalfATurnAcrossTheCutNeverMerges) {
+  const Vlp16Stream stream;
+  Harness h;
+  std::set<int> lost;
+  for (int n = 120; n <= 172; ++n) lost.insert(n);  // 0.70 turn, over the crossing at 131.9
+  h.feed(stream, 0, 300, lost);
+  h.assembler.flush();
+  ASSERT_EQ(h.sink.scans.size(), 5u);
+  EXPECT_EQ(h.sink.scans[1]->counters.gaps, 1u);
+  EXPECT_EQ(h.sink.scans[1]->counters.missing_packets, 53u);
+  EXPECT_TRUE(h.sink.scans[2]->partial);  // starts (173 - 131.9) / 75.35 turns = 196 deg in
+  for (const auto& s : h.sink.scans) {
+    EXPECT_LE(s->end_ns - s->start_ns, 100'200'000);
+    expect_monotonic_and_within(*s);
+  }
+}
+
+TEST(ScanAssembler, PacketsWithoutEchoAcrossTheCutNeverMerge) {
+  const Vlp16Stream stream;
+  Vlp16Stream sky = stream;  // same head, same timing, nothing returns
+  sky.distance_raw = 0;
+  Harness h;
+  for (int n = 0; n < 300; ++n) {
+    const Vlp16Stream& s = n >= 100 && n < 170 ? sky : stream;  // 0.93 turn of open sky
+    h.assembler.add_packet(s.packet(n), s.receive_ns(n, kHourStart));
+  }
+  h.assembler.flush();
+  EXPECT_EQ(h.assembler.stats().gaps, 0u);
+  EXPECT_EQ(h.assembler.stats().invalid_returns, 70u * 384u);
+  for (const auto& s : h.sink.scans) EXPECT_LE(s->end_ns - s->start_ns, 100'200'000);
+  EXPECT_EQ(h.total_points(), 230u * 384u);
+}
+
+TEST(ScanAssembler, SensorClockSteppingBackRestartsTheTimeline) {
+  Vlp16Stream before;
+  before.start_us = 100'000'000;  // 100 s past the hour
+  Vlp16Stream after = before;
+  after.start_us = before.start_us - 10'000'000;  // PPS lock moved the clock back 10 s
+  Harness h;
+  for (int n = 0; n < 100; ++n) {
+    h.assembler.add_packet(before.packet(n), before.receive_ns(n, kHourStart));
+  }
+  // The receive clock goes on; the sensor's restarts 10 s earlier.
+  const TimeNs receive_shift = before.receive_ns(100, kHourStart) - after.receive_ns(100, kHourStart);
+  for (int n = 100; n < 300; ++n) {
+    h.assembler.add_packet(after.packet(n), after.receive_ns(n, kHourStart) + receive_shift);
+  }
+  h.assembler.flush();
+  EXPECT_EQ(h.assembler.stats().time_jumps, 1u);
+  // Two packets behind the old timeline are dropped before the third confirms the step.
+  EXPECT_EQ(h.assembler.stats().out_of_order, 2u);
+  EXPECT_EQ(h.total_points(), 298u * 384u);
+  // The revolution open at the step is cut short and flagged; whole ones follow.
+  ASSERT_GE(h.sink.scans.size(), 4u);
+  EXPECT_TRUE(h.sink.scans[1]->partial);
+  EXPECT_FALSE(h.sink.scans[3]->partial);
+}
+
+TEST(ScanAssembler, ForwardStepLongerThanARevolutionRestartsWithoutInventingLosses) {
+  Vlp16Stream before;
+  Vlp16Stream after = before;
+  after.start_us = before.start_us + 600'000'000;  // 10 min ahead
+  Harness h;
+  for (int n = 0; n < 100; ++n) {
+    h.assembler.add_packet(before.packet(n), before.receive_ns(n, kHourStart));
+  }
+  for (int n = 100; n < 200; ++n) {
+    h.assembler.add_packet(after.packet(n), after.receive_ns(n, kHourStart));
+  }
+  EXPECT_EQ(h.assembler.stats().time_jumps, 1u);
+  EXPECT_EQ(h.assembler.stats().missing_packets, 0u);
+}
+
+TEST(ScanAssembler, ReceiveTimeSourceKeepsPacketsThatShareAReadTime) {
+  const Vlp16Stream stream;
+  ScanAssemblerConfig config;
+  config.time_source = PacketTimeSource::kReceive;
+  Harness h(config);
+  // Batches of 8 datagrams read without kernel timestamps carry one read time each.
+  for (int n = 0; n < 160; ++n) {
+    h.assembler.add_packet(stream.packet(n), stream.receive_ns(n / 8 * 8 + 7, kHourStart));
+  }
+  h.assembler.flush();
+  EXPECT_EQ(h.assembler.stats().out_of_order, 0u);
+  EXPECT_EQ(h.total_points(), 160u * 384u);
+}
+
 TEST(ScanAssembler, DuplicateOrReorderedPacketsAreDropped) {
   const Vlp16Stream stream;
   Harness h;
@@ -275,7 +362,10 @@ TEST(ScanAssembler, StoppedHeadIsClosedByMaximumDuration) {
   Harness h(config);
   h.feed(stream, 0, 300);  // 398 ms
   EXPECT_EQ(h.assembler.stats().stalled_scans, 7u);
-  for (const auto& s : h.sink.scans) EXPECT_LE(s->end_ns - s->start_ns, 50 * core::kNsPerMs);
+  for (const auto& s : h.sink.scans) {
+    EXPECT_LE(s->end_ns - s->start_ns, 50 * core::kNsPerMs);
+    EXPECT_TRUE(s->partial);  // never a whole turn
+  }
 }
 
 TEST(ScanAssembler, SensorClockWrappingAtTheHourKeepsTimeMonotonic) {
