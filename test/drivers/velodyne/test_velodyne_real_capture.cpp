@@ -99,7 +99,8 @@ TEST(VelodyneRealCapture, AllPacketsDecodeWithTheirTimesInsideThePacketSpan) {
       }
       returns += d.count;
     }
-    // 60.7 percent of the records carry an echo (the rest is open sky).
+    // 12677 of the 32256 records (39.3 percent, open sky) have distance 0: counted by a separate
+    // Python reading of the pcap bytes, not by this decoder.
     EXPECT_EQ(returns + 12677u, 84u * 384u);
   }
 }
