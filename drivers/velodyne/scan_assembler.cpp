@@ -109,6 +109,12 @@ PacketStatus ScanAssembler::add_packet(std::span<const std::uint8_t> payload,
     }
   }
   packets_behind_ = 0;
+  // Newer than the last packet but starting before its last firing: the packets overlap in
+  // time, which no sensor does; the timestamps or the configured model are wrong.
+  if (last_packet_time_ && t <= last_point_time_) {
+    ++stats_.overlapping;
+    return PacketStatus::kOk;
+  }
   note_gap(t);
   last_packet_time_ = t;
   last_packet_first_cdeg_ = packet_.blocks[0].azimuth_cdeg;

@@ -55,6 +55,9 @@ struct ScanAssemblerStats {
   std::uint64_t model_changes = 0;      // model or return mode changed mid-stream
   std::uint64_t bad_timestamp = 0;      // top-of-hour field >= one hour; receive time used
   std::uint64_t out_of_order = 0;       // not newer than their predecessor, dropped
+  // Starting before the previous packet's last firing, dropped: wrong timestamps or a wrong
+  // configured model (one whose packets last longer than the sensor's).
+  std::uint64_t overlapping = 0;
   // The sensor clock stepped back (3 older packets in a row) or forward past
   // max_scan_duration_ns: the open scan closes, partial, and a new timeline starts.
   std::uint64_t time_jumps = 0;

@@ -95,7 +95,8 @@ void report_lidar(std::FILE* out, const vd::ScanAssembler& assembler,
                   {"bad_azimuth", s.bad_azimuth},
                   {"unknown_product", s.unknown_product},
                   {"unknown_return_mode", s.unknown_return_mode},
-                  {"out_of_order", s.out_of_order}});
+                  {"out_of_order", s.out_of_order},
+                  {"overlapping", s.overlapping}});
   print_counters(out, "timeline restarted", {{"time_jumps", s.time_jumps}});
   print_counters(out, "noted",
                  {{"product_mismatch", s.product_mismatch},

@@ -267,6 +267,24 @@ TEST(ScanAssembler, ReceiveTimeSourceKeepsPacketsThatShareAReadTime) {
   EXPECT_EQ(h.total_points(), 160u * 384u);
 }
 
+TEST(ScanAssembler, PacketsOverlappingInTimeAreDroppedNotInterleaved) {
+  // Stamped 600 us apart while a VLP-16 packet lasts 1327 us: what an HDL-32E stream (one
+  // packet per 553 us) decoded as a VLP-16 looks like.
+  const Vlp16Stream stream;
+  Harness h;
+  for (int n = 0; n < 200; ++n) {
+    auto packet = stream.packet(n);
+    const std::uint32_t ts = stream.start_us + 600u * static_cast<std::uint32_t>(n);
+    for (int i = 0; i < 4; ++i) packet[1200 + i] = static_cast<std::uint8_t>(ts >> (8 * i));
+    h.assembler.add_packet(packet, kHourStart + ts * 1000LL + 2'000'000);
+  }
+  h.assembler.flush();
+  // Every second or third packet starts before its predecessor's last firing.
+  EXPECT_GT(h.assembler.stats().overlapping, 90u);
+  EXPECT_EQ(h.total_points(), (200u - h.assembler.stats().overlapping) * 384u);
+  for (const auto& s : h.sink.scans) expect_monotonic_and_within(*s);
+}
+
 TEST(ScanAssembler, DuplicateOrReorderedPacketsAreDropped) {
   const Vlp16Stream stream;
   Harness h;
