@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cstddef>
 
-#include "drivers/capture/byte_order.hpp"
+#include "core/common/byte_order.hpp"
 
 namespace lrodom::drivers::capture {
 namespace {
+
+using core::load_be16;
 
 constexpr std::size_t kIpv4MinHeader = 20;
 constexpr std::size_t kIpv6Header = 40;

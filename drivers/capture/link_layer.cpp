@@ -1,9 +1,11 @@
 #include "drivers/capture/link_layer.hpp"
 
-#include "drivers/capture/byte_order.hpp"
+#include "core/common/byte_order.hpp"
 
 namespace lrodom::drivers::capture {
 namespace {
+
+using core::load_be16;
 
 constexpr std::size_t kEthernetHeader = 14;  // destination, source, EtherType
 constexpr std::size_t kSllHeader = 16;       // protocol (EtherType) in the last 2 bytes
