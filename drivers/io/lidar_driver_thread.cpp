@@ -3,6 +3,8 @@
 #include <poll.h>
 #include <pthread.h>
 
+#include <chrono>
+
 #include <string>
 
 #include "drivers/velodyne/velodyne_packet.hpp"
@@ -93,7 +95,7 @@ void LidarDriverThread::run() noexcept {
       if (fds[0].revents != 0) drain_data();
       if (count == 2 && fds[1].revents != 0) drain_position();
     }
-    publish_stats();
+    publish_stats_now_and_then();
   }
   assembler_.flush();
   publish_stats();
@@ -126,6 +128,14 @@ void LidarDriverThread::drain_position() noexcept {
     ++local_stats_.position_packets;
     local_stats_.last_pps_status = p.pps_status_raw;
   }
+}
+
+void LidarDriverThread::publish_stats_now_and_then() noexcept {
+  // Copying the counters costs kilobytes: a few times a second is enough for a supervisor.
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_publication_ < kStatsPeriod) return;
+  last_publication_ = now;
+  publish_stats();
 }
 
 void LidarDriverThread::publish_stats() noexcept {

@@ -4,6 +4,7 @@
 // full ring drops the newest scan, counted; the sockets' own buffers absorb short stalls.
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -75,6 +76,10 @@ class LidarDriverThread {
   void drain_data() noexcept;
   void drain_position() noexcept;
   void publish_stats() noexcept;
+  void publish_stats_now_and_then() noexcept;  // at most every kStatsPeriod
+
+  static constexpr std::chrono::milliseconds kStatsPeriod{50};
+  std::chrono::steady_clock::time_point last_publication_{};
 
   LidarDriverConfig config_;
   RingSink sink_;

@@ -8,10 +8,10 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cstring>
 #include <ctime>
-#include <system_error>
 #include <utility>
+
+#include "drivers/io/socket_options.hpp"
 
 namespace lrodom::drivers::io {
 
@@ -19,41 +19,25 @@ namespace lrodom::drivers::io {
 // (at the caller's payload buffers and at this block), so moving the source never leaves a stale
 // pointer behind.
 struct UdpSocketSource::Scratch {
-  // Room for the two control messages the source asks for (receive time, drop counter),
-  // aligned as the kernel writes them.
-  struct alignas(cmsghdr) Control {
-    std::array<std::uint8_t, CMSG_SPACE(sizeof(timespec)) + CMSG_SPACE(sizeof(std::uint32_t))>
-        bytes;
-  };
   std::array<mmsghdr, kMaxBatch> headers{};
   std::array<iovec, kMaxBatch> iovecs{};
   std::array<sockaddr_in, kMaxBatch> peers{};
-  std::array<Control, kMaxBatch> controls{};
+  std::array<detail::ControlBuffer, kMaxBatch> controls{};
 };
 
 namespace {
 
-std::string errno_text(int error_number) { return std::generic_category().message(error_number); }
+using detail::clock_now;
+using detail::ControlData;
+using detail::errno_text;
+using detail::read_control;
+using detail::read_receive_buffer;
+using detail::set_int_option;
 
 std::optional<in_addr> parse_ipv4(const std::string& text) {
   in_addr address{};
   if (::inet_pton(AF_INET, text.c_str(), &address) != 1) return std::nullopt;
   return address;
-}
-
-bool set_int_option(int fd, int level, int name, int value) noexcept {
-  return ::setsockopt(fd, level, name, &value, sizeof(value)) == 0;
-}
-
-int read_receive_buffer(int fd) noexcept {
-  int bytes = 0;
-  socklen_t size = sizeof(bytes);
-  return ::getsockopt(fd, SOL_SOCKET, SO_RCVBUF, &bytes, &size) == 0 ? bytes : 0;
-}
-
-// Linux keeps twice the requested size; anything less means the request was capped.
-bool is_clamped(int effective, int requested) noexcept {
-  return static_cast<std::int64_t>(effective) < 2 * static_cast<std::int64_t>(requested);
 }
 
 std::uint16_t read_local_port(int fd) noexcept {
@@ -68,35 +52,6 @@ UdpSocketInfo read_info(int fd) noexcept {
   info.local_port = read_local_port(fd);
   info.effective_receive_buffer_bytes = read_receive_buffer(fd);
   return info;
-}
-
-struct ControlData {
-  std::optional<core::TimeNs> receive_time;  // SCM_TIMESTAMPNS
-  std::optional<std::uint32_t> dropped;      // SO_RXQ_OVFL: the socket's drops so far
-};
-
-ControlData read_control(msghdr& header) noexcept {
-  ControlData data;
-  for (cmsghdr* c = CMSG_FIRSTHDR(&header); c != nullptr; c = CMSG_NXTHDR(&header, c)) {
-    if (c->cmsg_level != SOL_SOCKET) continue;
-    // CMSG_DATA need not be aligned for the payload type, hence memcpy.
-    if (c->cmsg_type == SCM_TIMESTAMPNS && c->cmsg_len >= CMSG_LEN(sizeof(timespec))) {
-      timespec t{};
-      std::memcpy(&t, CMSG_DATA(c), sizeof(t));
-      data.receive_time = core::from_timespec(t);
-    } else if (c->cmsg_type == SO_RXQ_OVFL && c->cmsg_len >= CMSG_LEN(sizeof(std::uint32_t))) {
-      std::uint32_t dropped = 0;
-      std::memcpy(&dropped, CMSG_DATA(c), sizeof(dropped));
-      data.dropped = dropped;
-    }
-  }
-  return data;
-}
-
-core::TimeNs realtime_now() noexcept {
-  timespec t{};
-  ::clock_gettime(CLOCK_REALTIME, &t);
-  return core::from_timespec(t);
 }
 
 }  // namespace
@@ -167,20 +122,15 @@ UdpOpenResult UdpSocketSource::open(const UdpSourceConfig& config) {
   UdpSocketInfo info;
   info.requested_receive_buffer_bytes = config.receive_buffer_bytes;
   if (config.receive_buffer_bytes > 0) {
-    if (!set_int_option(fd, SOL_SOCKET, SO_RCVBUF, config.receive_buffer_bytes)) {
-      return os_failure("setsockopt SO_RCVBUF", errno);
-    }
-    // SO_RCVBUFFORCE ignores rmem_max but needs CAP_NET_ADMIN; without it (EPERM) the capped
-    // size stays and info reports it.
-    if (is_clamped(read_receive_buffer(fd), config.receive_buffer_bytes) &&
-        set_int_option(fd, SOL_SOCKET, SO_RCVBUFFORCE, config.receive_buffer_bytes)) {
-      info.receive_buffer_forced = true;
-    }
+    const detail::ReceiveBufferResult buffer =
+        detail::set_receive_buffer(fd, config.receive_buffer_bytes);
+    if (!buffer.ok) return os_failure("setsockopt SO_RCVBUF", errno);
+    info.effective_receive_buffer_bytes = buffer.effective_bytes;
+    info.receive_buffer_forced = buffer.forced;
+    info.receive_buffer_clamped = buffer.clamped;
+  } else {
+    info.effective_receive_buffer_bytes = read_receive_buffer(fd);
   }
-  info.effective_receive_buffer_bytes = read_receive_buffer(fd);
-  info.receive_buffer_clamped =
-      config.receive_buffer_bytes > 0 &&
-      is_clamped(info.effective_receive_buffer_bytes, config.receive_buffer_bytes);
 
   sockaddr_in local{};
   local.sin_family = AF_INET;
@@ -294,9 +244,9 @@ ReceiveResult UdpSocketSource::receive_batch(std::span<ReceivedDatagram> out,
     datagram.truncated = (message.msg_hdr.msg_flags & MSG_TRUNC) != 0;
     const ControlData control = read_control(message.msg_hdr);
     const std::optional<core::TimeNs>& kernel_time = control.receive_time;
-    if (control.dropped) counters_.kernel_dropped = *control.dropped;
+    if (control.drop_count) counters_.kernel_dropped = *control.drop_count;
     datagram.kernel_timestamp = kernel_time.has_value();
-    if (!kernel_time && !read_time) read_time = realtime_now();
+    if (!kernel_time && !read_time) read_time = clock_now(CLOCK_REALTIME);
     datagram.receive_time_ns = kernel_time ? *kernel_time : *read_time;
     const sockaddr_in& peer = s.peers[i];
     const bool from_ipv4 =
@@ -312,21 +262,7 @@ ReceiveResult UdpSocketSource::receive_batch(std::span<ReceivedDatagram> out,
 }
 
 ReceiveResult UdpSocketSource::fail(int error_number) noexcept {
-  switch (error_number) {
-    case ENOMEM:
-    case ENOBUFS:
-      ++counters_.errors_out_of_memory;
-      break;
-    case EBADF:
-    case ENOTSOCK:
-    case EINVAL:
-    case EFAULT:
-      ++counters_.errors_bad_socket;
-      break;
-    default:
-      ++counters_.errors_other;
-      break;
-  }
+  detail::count_receive_error(counters_, error_number);
   return {ReceiveStatus::kError, 0, error_number};
 }
 

@@ -1,0 +1,129 @@
+#include "drivers/io/can_driver_thread.hpp"
+
+#include <pthread.h>
+
+#include <chrono>
+#include <stdexcept>
+
+namespace lrodom::drivers::io {
+
+CanDriverThread::CanDriverThread(const CanDriverConfig& config,
+                                 std::unique_ptr<CanFrameSource> source,
+                                 RadarScanRing& radar_ring, ImuSampleRing& imu_ring)
+    : config_(config),
+      source_(std::move(source)),
+      radar_ring_(radar_ring),
+      imu_ring_(imu_ring),
+      batch_(std::make_unique<std::array<can::CanFrame, kMaxCanBatch>>()) {
+  if (config.buses.empty() || config.buses.size() > can::kMaxBuses) {
+    throw std::invalid_argument("can: " + std::to_string(config.buses.size()) +
+                                " buses configured (1.." + std::to_string(can::kMaxBuses) + ")");
+  }
+  dispatchers_.reserve(config.buses.size());
+  for (const CanBusConfig& bus : config.buses) {
+    if (dispatcher_of_bus_[bus.bus] != nullptr) {
+      throw std::invalid_argument("can: bus " + std::to_string(bus.bus) + " configured twice");
+    }
+    dispatchers_.emplace_back(bus);
+    dispatcher_of_bus_[bus.bus] = &dispatchers_.back();
+  }
+  local_stats_.bus_count = dispatchers_.size();
+}
+
+CanDriverThread::~CanDriverThread() { stop(); }
+
+void CanDriverThread::start() {
+  if (thread_.joinable()) return;
+  stop_requested_.store(false, std::memory_order_relaxed);
+  thread_ = std::thread([this] { run(); });
+  // Names show in top, ps -L and gdb; Linux allows 15 characters.
+  pthread_setname_np(thread_.native_handle(), config_.thread_name.substr(0, 15).c_str());
+}
+
+void CanDriverThread::stop() {
+  if (!thread_.joinable()) return;
+  stop_requested_.store(true, std::memory_order_relaxed);
+  thread_.join();
+}
+
+CanDriverStats CanDriverThread::stats() const {
+  const std::lock_guard lock(stats_mutex_);
+  return shared_stats_;
+}
+
+void CanDriverThread::run() noexcept {
+  while (!stop_requested_.load(std::memory_order_relaxed)) {
+    ++local_stats_.loop_iterations;
+    const CanSourceRead r = source_->read(*batch_, config_.poll_timeout_ms);
+    for (int i = 0; i < r.count; ++i) handle((*batch_)[static_cast<std::size_t>(i)]);
+    if (r.status == CanSourceStatus::kEnd) {
+      local_stats_.finished = true;
+      break;
+    }
+    publish_stats_now_and_then();
+  }
+  publish_stats();
+}
+
+void CanDriverThread::handle(const can::CanFrame& frame) noexcept {
+  ++local_stats_.frames;
+  CanDispatcher* dispatcher = dispatcher_of_bus_[frame.bus];
+  if (dispatcher == nullptr) {
+    ++local_stats_.frames_unknown_bus;
+    return;
+  }
+  switch (dispatcher->dispatch(frame)) {
+    case DispatchOutcome::kRadarScan:
+      count(push(radar_ring_, dispatcher->radar_scan()), local_stats_.radar_scans,
+            local_stats_.radar_scans_dropped);
+      break;
+    case DispatchOutcome::kImuSample:
+      count(push(imu_ring_, dispatcher->imu_sample()), local_stats_.imu_samples,
+            local_stats_.imu_samples_dropped);
+      break;
+    case DispatchOutcome::kNothing:
+      break;
+  }
+}
+
+template <typename Ring, typename Item>
+CanDriverThread::Push CanDriverThread::push(Ring& ring, const Item& item) noexcept {
+  if (ring.try_push(item)) return Push::kPushed;
+  if (!config_.wait_when_full) return Push::kDropped;
+  // Replay: the consumer sets the pace. Poll for room, but keep seeing a stop request.
+  while (!stop_requested_.load(std::memory_order_relaxed)) {
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+    if (ring.try_push(item)) return Push::kPushed;
+  }
+  return Push::kStopped;
+}
+
+void CanDriverThread::count(Push outcome, std::uint64_t& pushed, std::uint64_t& dropped) noexcept {
+  if (outcome == Push::kPushed) ++pushed;
+  if (outcome == Push::kDropped) ++dropped;
+  // kStopped: the thread is being stopped mid-replay; the item is neither delivered nor a loss.
+}
+
+void CanDriverThread::publish_stats_now_and_then() noexcept {
+  // Copying the counters costs kilobytes: a few times a second is enough for a supervisor.
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_publication_ < kStatsPeriod) return;
+  last_publication_ = now;
+  publish_stats();
+}
+
+void CanDriverThread::publish_stats() noexcept {
+  for (std::size_t i = 0; i < dispatchers_.size(); ++i) {
+    const CanDispatcher& d = dispatchers_[i];
+    CanBusStats& s = local_stats_.buses[i];
+    s.bus = d.bus();
+    s.dispatch = d.stats();
+    if (d.radar() != nullptr) s.radar = d.radar()->stats();
+    if (d.imu() != nullptr) s.imu = d.imu()->stats();
+  }
+  source_->copy_counters(local_stats_.source);
+  std::unique_lock lock(stats_mutex_, std::try_to_lock);
+  if (lock.owns_lock()) shared_stats_ = local_stats_;
+}
+
+}  // namespace lrodom::drivers::io

@@ -1,0 +1,104 @@
+#pragma once
+// The CAN path's thread: reads frames from one source (a SocketCAN bus live, or a candump log in
+// replay), dispatches each bus's frames to its radar and IMU decoders, and pushes completed
+// RadarScans and ImuSamples into their rings. Live, a full ring drops the newest item, counted;
+// in replay the thread waits for room instead, so nothing is lost.
+
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/common/imu_sample.hpp"
+#include "core/common/radar_scan.hpp"
+#include "core/common/spsc_ring.hpp"
+#include "drivers/io/can_dispatcher.hpp"
+#include "drivers/io/can_frame_source.hpp"
+
+namespace lrodom::drivers::io {
+
+using RadarScanRing = core::SpscRing<core::RadarScan>;
+using ImuSampleRing = core::SpscRing<core::ImuSample>;
+
+struct CanDriverConfig {
+  std::vector<CanBusConfig> buses;           // one dispatcher each; bus indices must be distinct
+  bool wait_when_full = false;               // replay: back-pressure instead of dropping
+  int poll_timeout_ms = 100;                 // bounds how long stop() waits for the thread
+  std::string thread_name = "lrodom-can";    // at most 15 characters (Linux limit)
+};
+
+struct CanBusStats {
+  std::uint8_t bus = 0;
+  CanDispatchStats dispatch;
+  std::optional<smartmicro::RadarCycleStats> radar;
+  std::optional<xsens::ImuAssemblerStats> imu;
+};
+
+// A copy of the driver's counters, taken at some moment while it runs.
+struct CanDriverStats {
+  std::array<CanBusStats, can::kMaxBuses> buses{};
+  std::size_t bus_count = 0;
+  std::uint64_t frames = 0;
+  std::uint64_t frames_unknown_bus = 0;  // frames of a bus with no dispatcher
+  std::uint64_t radar_scans = 0;         // pushed into the ring
+  std::uint64_t radar_scans_dropped = 0;  // ring full (live)
+  std::uint64_t imu_samples = 0;
+  std::uint64_t imu_samples_dropped = 0;
+  CanSourceCounters source;
+  std::uint64_t loop_iterations = 0;  // advances while the thread is alive (a heartbeat)
+  bool finished = false;              // a replay reached the end of its log
+};
+
+class CanDriverThread {
+ public:
+  // Throws std::invalid_argument for a bad configuration (start-up only).
+  CanDriverThread(const CanDriverConfig& config, std::unique_ptr<CanFrameSource> source,
+                  RadarScanRing& radar_ring, ImuSampleRing& imu_ring);
+  ~CanDriverThread();
+  CanDriverThread(const CanDriverThread&) = delete;
+  CanDriverThread& operator=(const CanDriverThread&) = delete;
+
+  void start();
+  void stop();  // asks the thread to finish and waits for it
+
+  // Safe from any thread.
+  CanDriverStats stats() const;
+
+ private:
+  void run() noexcept;
+  void handle(const can::CanFrame& frame) noexcept;
+  enum class Push : std::uint8_t { kPushed, kDropped, kStopped };
+  template <typename Ring, typename Item>
+  Push push(Ring& ring, const Item& item) noexcept;
+  static void count(Push outcome, std::uint64_t& pushed, std::uint64_t& dropped) noexcept;
+  void publish_stats() noexcept;
+  void publish_stats_now_and_then() noexcept;  // at most every kStatsPeriod
+
+  static constexpr std::chrono::milliseconds kStatsPeriod{50};
+  std::chrono::steady_clock::time_point last_publication_{};
+
+  CanDriverConfig config_;
+  std::unique_ptr<CanFrameSource> source_;
+  RadarScanRing& radar_ring_;
+  ImuSampleRing& imu_ring_;
+  std::vector<CanDispatcher> dispatchers_;                 // built once, never resized
+  std::array<CanDispatcher*, 256> dispatcher_of_bus_{};     // by CanFrame::bus
+  std::unique_ptr<std::array<can::CanFrame, kMaxCanBatch>> batch_;
+  CanDriverStats local_stats_;
+
+  // Relaxed: a flag with no data attached; the thread sees it within one poll timeout.
+  std::atomic<bool> stop_requested_{false};
+  // The published copy of local_stats_. The driver only try_locks, so a reader holding the
+  // mutex delays a publication (to the next loop) but never the driver.
+  mutable std::mutex stats_mutex_;
+  CanDriverStats shared_stats_;
+  std::thread thread_;
+};
+
+}  // namespace lrodom::drivers::io

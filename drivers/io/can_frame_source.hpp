@@ -1,0 +1,79 @@
+#pragma once
+// Where a CAN driver thread's frames come from: a live SocketCAN socket or a candump log being
+// replayed. Both hand out batches of frames through one interface, so the thread (and its tests)
+// does not care which.
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+
+#include "drivers/can/can_frame.hpp"
+#include "drivers/capture/candump_reader.hpp"
+#include "drivers/io/socketcan_source.hpp"
+
+namespace lrodom::drivers::io {
+
+enum class CanSourceStatus : std::uint8_t {
+  kFrames,  // count frames (possibly 0)
+  kIdle,    // nothing within the timeout, or the interface is down and being reopened
+  kEnd,     // a replay reached the end of its log (or failed reading it: see the counters)
+};
+
+struct CanSourceRead {
+  CanSourceStatus status = CanSourceStatus::kIdle;
+  int count = 0;
+};
+
+// The source's own counters, copied into the driver's statistics.
+struct CanSourceCounters {
+  std::optional<SocketCanCounters> socket;    // live
+  std::optional<capture::CandumpStats> replay;  // replay
+  bool replay_failed = false;                 // the log could not be read to its end
+};
+
+class CanFrameSource {
+ public:
+  virtual ~CanFrameSource() = default;
+  // Fills the front of `out`, waiting at most about timeout_ms. Never allocates.
+  virtual CanSourceRead read(std::span<can::CanFrame> out, int timeout_ms) noexcept = 0;
+  virtual void copy_counters(CanSourceCounters& out) const noexcept = 0;
+};
+
+class SocketCanFrameSource final : public CanFrameSource {
+ public:
+  explicit SocketCanFrameSource(SocketCanSource source) : source_(std::move(source)) {}
+  CanSourceRead read(std::span<can::CanFrame> out, int timeout_ms) noexcept override;
+  void copy_counters(CanSourceCounters& out) const noexcept override;
+
+ private:
+  SocketCanSource source_;
+};
+
+// Replays a candump log. speed 0 delivers frames as fast as they are read; speed 1 paces them as
+// they were recorded (the first frame at once), 2 twice as fast, and so on. Frames keep the
+// log's own times either way. After a stall (back-pressure from a full ring, a descheduled
+// thread) pacing resumes from the late frame rather than bursting to catch up.
+class CandumpFrameSource final : public CanFrameSource {
+ public:
+  // Throws std::invalid_argument without a reader or for a speed not 0 or in [0.01, 1000].
+  CandumpFrameSource(std::unique_ptr<capture::CandumpReader> reader, double speed);
+  CanSourceRead read(std::span<can::CanFrame> out, int timeout_ms) noexcept override;
+  void copy_counters(CanSourceCounters& out) const noexcept override;
+
+ private:
+  // How long until `frame` is due; zero or less when it is.
+  std::chrono::nanoseconds until_due(const can::CanFrame& frame) noexcept;
+
+  std::unique_ptr<capture::CandumpReader> reader_;
+  double speed_;
+  std::optional<can::CanFrame> held_;  // read but not yet due
+  // The log time that was due at anchor_wall_time_: the first frame, or the last late one.
+  std::optional<core::TimeNs> anchor_log_time_;
+  std::chrono::steady_clock::time_point anchor_wall_time_{};
+  bool ended_ = false;
+  bool failed_ = false;
+};
+
+}  // namespace lrodom::drivers::io

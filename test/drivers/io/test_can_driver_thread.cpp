@@ -1,0 +1,196 @@
+// The CAN driver thread over both kinds of source: a candump log replayed (with back-pressure and
+// with pacing), and kernel-layout frames through a socketpair as a SocketCAN socket would give.
+
+#include <gtest/gtest.h>
+#include <linux/can.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "drivers/io/can_driver_thread.hpp"
+#include "test/drivers/io/can_test_streams.hpp"
+
+namespace lrodom::drivers::io {
+namespace {
+
+CanDriverConfig one_bus() {
+  CanDriverConfig c;
+  CanBusConfig bus;
+  bus.radar = smartmicro::RadarCycleConfig{};
+  bus.imu = xsens::ImuSampleAssemblerConfig{};
+  c.buses.push_back(bus);
+  c.poll_timeout_ms = 20;
+  return c;
+}
+
+std::string write_log(const test::MixedBus& stream, const char* name) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    (std::string(name) + "-" + std::to_string(::getpid()) + ".log");
+  std::ofstream out(path);
+  out << "# a comment line, skipped\n";
+  for (const auto& f : stream.frames) out << test::candump_line(f);
+  return path.string();
+}
+
+std::unique_ptr<CanFrameSource> replay(const std::string& path, double speed) {
+  const capture::CandumpBus buses[] = {{"can0", 0}};
+  std::string error;
+  auto reader = capture::CandumpReader::open(path, buses, error);
+  EXPECT_NE(reader, nullptr) << error;
+  return std::make_unique<CandumpFrameSource>(std::move(reader), speed);
+}
+
+template <typename Pred>
+bool wait_for(Pred pred, std::chrono::seconds limit = std::chrono::seconds(20)) {
+  const auto deadline = std::chrono::steady_clock::now() + limit;
+  while (!pred()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return true;
+}
+
+TEST(CanDriverThread, ReplayWithBackPressureLosesNothing) {
+  const test::MixedBus stream = test::mixed_bus(20);
+  const std::string log = write_log(stream, "lrodom-can-replay");
+  RadarScanRing radar(2);  // tiny rings: the consumer below is slow on purpose
+  ImuSampleRing imu(4);
+  CanDriverConfig config = one_bus();
+  config.wait_when_full = true;
+  CanDriverThread driver(config, replay(log, 0.0), radar, imu);
+  driver.start();
+  int scans = 0;
+  int samples = 0;
+  std::uint32_t expected_cycle = 0;
+  ASSERT_TRUE(wait_for([&] {
+    core::RadarScan s;
+    while (radar.try_pop(s)) {
+      EXPECT_EQ(s.cycle_count, expected_cycle++);
+      EXPECT_EQ(s.count, 5);
+      ++scans;
+    }
+    core::ImuSample m;
+    if (imu.try_pop(m)) ++samples;  // one per turn: slower than the producer
+    return driver.stats().finished && scans == stream.radar_cycles &&
+           samples == stream.imu_groups;
+  }));
+  driver.stop();
+  const CanDriverStats s = driver.stats();
+  EXPECT_EQ(s.radar_scans, 20u);
+  EXPECT_EQ(s.radar_scans_dropped, 0u);
+  EXPECT_EQ(s.imu_samples, 200u);
+  EXPECT_EQ(s.imu_samples_dropped, 0u);
+  EXPECT_EQ(s.frames, stream.frames.size());
+  ASSERT_TRUE(s.source.replay.has_value());
+  EXPECT_EQ(s.source.replay->comments, 1u);
+  EXPECT_FALSE(s.source.replay_failed);
+  EXPECT_EQ(s.buses[0].dispatch.unclaimed_frames, 20u);
+  std::filesystem::remove(log);
+}
+
+TEST(CanDriverThread, LiveFullRingsDropTheNewestAndCountThem) {
+  const test::MixedBus stream = test::mixed_bus(10);
+  const std::string log = write_log(stream, "lrodom-can-drop");
+  RadarScanRing radar(2);
+  ImuSampleRing imu(8);
+  CanDriverThread driver(one_bus(), replay(log, 0.0), radar, imu);  // nobody consumes
+  driver.start();
+  ASSERT_TRUE(wait_for([&] { return driver.stats().finished; }));
+  driver.stop();
+  const CanDriverStats s = driver.stats();
+  EXPECT_EQ(s.radar_scans, 2u);
+  EXPECT_EQ(s.radar_scans_dropped, 8u);
+  EXPECT_EQ(s.imu_samples, 8u);
+  EXPECT_EQ(s.imu_samples_dropped, 92u);
+  core::RadarScan first;
+  ASSERT_TRUE(radar.try_pop(first));
+  EXPECT_EQ(first.cycle_count, 0u);  // the oldest are kept
+  std::filesystem::remove(log);
+}
+
+TEST(CanDriverThread, PacedReplayTakesAsLongAsTheRecording) {
+  const test::MixedBus stream = test::mixed_bus(6);  // 0.3 s of bus
+  const std::string log = write_log(stream, "lrodom-can-paced");
+  RadarScanRing radar(16);
+  ImuSampleRing imu(128);
+  const auto start = std::chrono::steady_clock::now();
+  CanDriverThread driver(one_bus(), replay(log, 1.0), radar, imu);
+  driver.start();
+  ASSERT_TRUE(wait_for([&] { return driver.stats().finished; }));
+  const auto elapsed = std::chrono::steady_clock::now() - start;
+  driver.stop();
+  // The last frame was logged 0.297 s after the first; pacing may only be late, never early,
+  // and not ten times late even on a loaded machine.
+  EXPECT_GE(elapsed, std::chrono::milliseconds(290));
+  EXPECT_LT(elapsed, std::chrono::seconds(3));
+  EXPECT_EQ(driver.stats().radar_scans, 6u);
+  std::filesystem::remove(log);
+}
+
+// Kernel layout (linux/can.h), written field by field: a classic frame is 16 bytes.
+std::array<std::uint8_t, 16> kernel_frame(const can::CanFrame& f) {
+  std::array<std::uint8_t, 16> raw{};
+  const std::uint32_t id = f.id;  // standard ids: no flag bits
+  std::memcpy(raw.data(), &id, 4);  // host byte order, as the kernel writes it
+  raw[4] = f.len;
+  std::memcpy(raw.data() + 8, f.data.data(), f.len);
+  return raw;
+}
+
+TEST(CanDriverThread, SocketCanReadPathThroughASocketpair) {
+  static_assert(sizeof(can_frame) == 16);
+  int fds[2];
+  ASSERT_EQ(::socketpair(AF_UNIX, SOCK_SEQPACKET, 0, fds), 0);
+  SocketCanSourceConfig source_config;
+  source_config.interface_name = "test0";
+  SocketCanSource source(fds[0], source_config);
+  RadarScanRing radar(8);
+  ImuSampleRing imu(64);
+  CanDriverThread driver(one_bus(), std::make_unique<SocketCanFrameSource>(std::move(source)),
+                         radar, imu);
+  driver.start();
+  const test::MixedBus stream = test::mixed_bus(3);
+  for (const auto& f : stream.frames) {
+    const auto raw = kernel_frame(f);
+    ASSERT_EQ(::send(fds[1], raw.data(), raw.size(), 0), static_cast<ssize_t>(raw.size()));
+  }
+  ASSERT_TRUE(wait_for([&] { return driver.stats().radar_scans == 3; }));
+  driver.stop();
+  ::close(fds[1]);
+  const CanDriverStats s = driver.stats();
+  ASSERT_TRUE(s.source.socket.has_value());
+  EXPECT_EQ(s.source.socket->frames, stream.frames.size());
+  EXPECT_EQ(s.frames, stream.frames.size());
+  core::RadarScan scan;
+  ASSERT_TRUE(radar.try_pop(scan));
+  EXPECT_EQ(scan.count, 5);
+  EXPECT_NEAR(scan.points[4].range_m, 14.0, 0.02);
+}
+
+TEST(CanDriverThread, BadReplaySpeedIsRefused) {
+  const std::string log = write_log(test::mixed_bus(1), "lrodom-can-speed");
+  for (double speed : {-1.0, 0.001, 1e6, std::nan("")}) {
+    EXPECT_THROW(replay(log, speed), std::invalid_argument) << speed;
+  }
+  std::filesystem::remove(log);
+}
+
+TEST(CanDriverThread, BadConfigurationIsRefused) {
+  RadarScanRing radar(2);
+  ImuSampleRing imu(2);
+  CanDriverConfig twice = one_bus();
+  twice.buses.push_back(twice.buses.front());
+  EXPECT_THROW(CanDriverThread(twice, nullptr, radar, imu), std::invalid_argument);
+  CanDriverConfig none;
+  EXPECT_THROW(CanDriverThread(none, nullptr, radar, imu), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace lrodom::drivers::io

@@ -1,0 +1,4 @@
+add_executable(test_tools test_inspect_candump.cpp)
+target_link_libraries(test_tools PRIVATE lrodom_inspect GTest::gtest_main)
+lrodom_target_warnings(test_tools)
+gtest_discover_tests(test_tools DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
