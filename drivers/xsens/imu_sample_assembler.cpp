@@ -117,6 +117,10 @@ FrameResult ImuSampleAssembler::decode(Field field, const can::CanFrame& frame) 
       if (!counter) break;
       const FrameResult r = lead(field);
       s.sequence = *counter;
+      if (!config_.sensor_sends_sample_time &&
+          __builtin_sub_overflow(frame.time_ns, config_.latency_ns, &s.time_ns)) {
+        s.time_ns = frame.time_ns;
+      }
       return r;
     }
     case Field::kStatusWord: {
@@ -190,7 +194,7 @@ FrameResult ImuSampleAssembler::complete_if_ready() noexcept {
     return {FrameOutcome::kConsumed};
   }
   group_.finished = true;
-  if (!group_.has(Field::kSampleTime)) {
+  if (config_.sensor_sends_sample_time && !group_.has(Field::kSampleTime)) {
     return drop(DropReason::kNoSampleTime, stats_.no_sample_time);
   }
   const core::TimeNs t = group_.sample.time_ns;

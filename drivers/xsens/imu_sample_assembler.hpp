@@ -75,6 +75,10 @@ struct ImuSampleAssemblerConfig {
   // arrival (filter delay, transmit time). 0..1 s; 0 until calibrated.
   core::TimeNs latency_ns = 0;
   ClockMapperConfig clock = mti_clock_config();
+  // Whether the MTi is configured to send SampleTimeFine. Without it groups are keyed by their
+  // group counter alone and stamped with the counter frame's receive time minus latency_ns:
+  // no clock mapping, so the bus's delay jitter lands on the samples.
+  bool sensor_sends_sample_time = true;
 };
 
 struct ImuAssemblerStats {

@@ -94,6 +94,26 @@ TEST_F(Assembler, FullGroupInDefaultOrder) {
   EXPECT_EQ(a_.stats().frames, 6u);
 }
 
+TEST_F(Assembler, WithoutSampleTimeGroupsGoByCounterAndReceiveTime) {
+  xs::ImuSampleAssemblerConfig config;
+  config.sensor_sends_sample_time = false;
+  config.latency_ns = 100 * kNsPerUs;
+  xs::ImuSampleAssembler a(config);
+  for (int n = 0; n < 3; ++n) {
+    ASSERT_EQ(a.add_frame(counter(n)), kConsumed);
+    ASSERT_EQ(a.add_frame(gyro(n)), kConsumed);
+    ASSERT_EQ(a.add_frame(accel(n)), kComplete);
+    EXPECT_EQ(a.completed().sequence, n);
+    // The counter frame's receive time (at(n) + 130 us) minus the 100 us latency.
+    EXPECT_EQ(a.completed().time_ns, at(n) + 30 * kNsPerUs);
+  }
+  EXPECT_EQ(a.stats().no_sample_time, 0u);
+  // The same groups with sample time expected are dropped: their time cannot be mapped.
+  ASSERT_EQ(a_.add_frame(counter(0)), kConsumed);
+  ASSERT_EQ(a_.add_frame(gyro(0)), kConsumed);
+  EXPECT_EQ(a_.add_frame(accel(0)).reason, DropReason::kNoSampleTime);
+}
+
 TEST_F(Assembler, NextSampleTimeIsMappedAlongTheSensorClock) {
   minimal_group(0);
   // 2.5 ms of sensor time later, received 0.3 ms late relative to group 0: the min filter
