@@ -4,6 +4,9 @@
 #include <benchmark/benchmark.h>
 
 #include <boost/lockfree/spsc_queue.hpp>
+#include <pthread.h>
+#include <sched.h>
+
 #include <cstdint>
 #include <thread>
 
@@ -14,10 +17,22 @@ namespace {
 constexpr std::size_t kCapacity = 1024;
 constexpr std::uint64_t kItemsPerIteration = 1'000'000;
 
+// Each side on a core of its own, when the machine has two: otherwise the scheduler's choices
+// (both threads on one core for a while) swamp the difference between the queues.
+void pin_to_cpu(int cpu) {
+  if (std::thread::hardware_concurrency() < 2) return;
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  pthread_setaffinity_np(pthread_self(), sizeof(set), &set);
+}
+
 template <typename Push, typename Pop>
 void run_pair(benchmark::State& state, Push push, Pop pop) {
+  pin_to_cpu(0);
   for (auto _ : state) {
     std::thread producer([&] {
+      pin_to_cpu(1);
       for (std::uint64_t i = 0; i < kItemsPerIteration; ++i) {
         while (!push(i)) {
         }
@@ -51,8 +66,8 @@ void BM_BoostSpscQueue(benchmark::State& state) {
       [&](std::uint64_t& v) { return queue.pop(v); });
 }
 
-BENCHMARK(BM_LrodomSpscRing)->UseRealTime()->Unit(benchmark::kMillisecond)->Repetitions(5);
-BENCHMARK(BM_BoostSpscQueue)->UseRealTime()->Unit(benchmark::kMillisecond)->Repetitions(5);
+BENCHMARK(BM_LrodomSpscRing)->UseRealTime()->Unit(benchmark::kMillisecond)->Repetitions(9);
+BENCHMARK(BM_BoostSpscQueue)->UseRealTime()->Unit(benchmark::kMillisecond)->Repetitions(9);
 
 }  // namespace
 
