@@ -1,0 +1,3 @@
+add_subdirectory(wire)
+add_subdirectory(motion)
+add_subdirectory(world)

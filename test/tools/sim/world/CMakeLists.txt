@@ -1,0 +1,11 @@
+add_executable(test_sim_world test_shapes.cpp test_height_field.cpp test_world.cpp)
+target_link_libraries(test_sim_world PRIVATE lrodom_sim_world GTest::gtest_main)
+lrodom_target_warnings(test_sim_world)
+gtest_discover_tests(test_sim_world DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+if(LRODOM_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_sim_raycast bench_sim_raycast.cpp)
+  target_link_libraries(bench_sim_raycast PRIVATE lrodom_sim_world benchmark::benchmark)
+  lrodom_target_warnings(bench_sim_raycast)
+endif()
