@@ -3,6 +3,12 @@ if(LRODOM_SANITIZE)
   add_compile_options(-fsanitize=${LRODOM_SANITIZE} -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${LRODOM_SANITIZE})
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # g++ 12 reports members of a std::variant alternative as maybe-uninitialized when copying
+    # the variant in an instrumented build (a known false positive); the optimised build keeps
+    # the warning.
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 if(LRODOM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

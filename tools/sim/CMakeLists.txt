@@ -3,3 +3,6 @@
 add_subdirectory(wire)
 add_subdirectory(motion)
 add_subdirectory(world)
+add_subdirectory(lidar)
+add_subdirectory(scene)
+add_subdirectory(radar)
