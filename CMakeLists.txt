@@ -24,7 +24,10 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(drivers)
-add_subdirectory(tools)
+# The fuzz build needs only the libraries its targets link.
+if(NOT LRODOM_FUZZ)
+  add_subdirectory(tools)
+endif()
 
 if(LRODOM_FUZZ)
   add_subdirectory(test/fuzz)

@@ -28,7 +28,7 @@ std::optional<CandumpWriter> CandumpWriter::open(const std::string& path, std::s
             "' is not 1..15 characters of [A-Za-z0-9_.-]";
     return std::nullopt;
   }
-  std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "w"));
+  OutputFile file(std::fopen(path.c_str(), "w"));
   if (!file) {
     error = path + ": cannot create (" + std::strerror(errno) + ")";
     return std::nullopt;
@@ -36,7 +36,7 @@ std::optional<CandumpWriter> CandumpWriter::open(const std::string& path, std::s
   return CandumpWriter(std::move(file), path, interface);
 }
 
-CandumpWriter::CandumpWriter(std::unique_ptr<std::FILE, FileCloser> file, std::string path,
+CandumpWriter::CandumpWriter(OutputFile file, std::string path,
                              std::string_view interface)
     : file_(std::move(file)), path_(std::move(path)), interface_(interface) {}
 
@@ -88,12 +88,7 @@ bool CandumpWriter::write(const drivers::can::CanFrame& frame) noexcept {
 }
 
 bool CandumpWriter::close() noexcept {
-  if (!file_) return fail("closed twice");
-  const bool flushed = std::fflush(file_.get()) == 0;
-  const int flush_errno = errno;
-  const bool closed = std::fclose(file_.release()) == 0;
-  if (!flushed) return fail(std::strerror(flush_errno));
-  if (!closed) return fail(std::strerror(errno));
+  if (const char* why = finish_file(file_)) return fail(why);
   return true;
 }
 

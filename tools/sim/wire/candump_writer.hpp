@@ -18,6 +18,7 @@
 #include <string_view>
 
 #include "drivers/can/can_frame.hpp"
+#include "tools/sim/wire/output_file.hpp"
 
 namespace lrodom::sim {
 
@@ -39,15 +40,11 @@ class CandumpWriter {
   std::string_view error() const noexcept { return error_.data(); }
 
  private:
-  struct FileCloser {
-    void operator()(std::FILE* f) const noexcept { std::fclose(f); }
-  };
-
-  CandumpWriter(std::unique_ptr<std::FILE, FileCloser> file, std::string path,
+  CandumpWriter(OutputFile file, std::string path,
                 std::string_view interface);
   bool fail(std::string_view reason) noexcept;
 
-  std::unique_ptr<std::FILE, FileCloser> file_;
+  OutputFile file_;
   std::string path_;
   std::string interface_;
   std::array<char, 512> error_{};

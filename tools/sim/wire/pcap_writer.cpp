@@ -35,7 +35,7 @@ std::uint16_t ones_complement_sum(std::span<const std::uint8_t> bytes,
 }
 
 std::optional<PcapWriter> PcapWriter::open(const std::string& path, std::string& error) {
-  std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "wb"));
+  OutputFile file(std::fopen(path.c_str(), "wb"));
   if (!file) {
     error = path + ": cannot create (" + std::strerror(errno) + ")";
     return std::nullopt;
@@ -53,7 +53,7 @@ std::optional<PcapWriter> PcapWriter::open(const std::string& path, std::string&
   return PcapWriter(std::move(file), path);
 }
 
-PcapWriter::PcapWriter(std::unique_ptr<std::FILE, FileCloser> file, std::string path)
+PcapWriter::PcapWriter(OutputFile file, std::string path)
     : file_(std::move(file)),
       path_(std::move(path)),
       frame_(std::make_unique<std::array<std::uint8_t, kRecordHeaderSize + kPcapSnapLength>>()) {}
@@ -126,12 +126,7 @@ bool PcapWriter::write_udp(core::TimeNs capture_time, const UdpEndpoint& src,
 }
 
 bool PcapWriter::close() noexcept {
-  if (!file_) return fail("closed twice");
-  const bool flushed = std::fflush(file_.get()) == 0;
-  const int flush_errno = errno;
-  const bool closed = std::fclose(file_.release()) == 0;
-  if (!flushed) return fail(std::strerror(flush_errno));
-  if (!closed) return fail(std::strerror(errno));
+  if (const char* why = finish_file(file_)) return fail(why);
   return true;
 }
 

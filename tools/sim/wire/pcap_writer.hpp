@@ -16,6 +16,7 @@
 #include <string_view>
 
 #include "core/common/time.hpp"
+#include "tools/sim/wire/output_file.hpp"
 
 namespace lrodom::sim {
 
@@ -64,14 +65,10 @@ class PcapWriter {
   std::uint64_t records_written() const noexcept { return records_; }
 
  private:
-  struct FileCloser {
-    void operator()(std::FILE* f) const noexcept { std::fclose(f); }
-  };
-
-  PcapWriter(std::unique_ptr<std::FILE, FileCloser> file, std::string path);
+  PcapWriter(OutputFile file, std::string path);
   bool fail(std::string_view reason) noexcept;
 
-  std::unique_ptr<std::FILE, FileCloser> file_;
+  OutputFile file_;
   std::string path_;
   std::uint16_t next_ip_id_ = 0;
   std::uint64_t records_ = 0;
