@@ -35,17 +35,20 @@ std::int64_t floor_mod(std::int64_t a, std::int64_t m) {
 
 LidarSimulator::LidarSimulator(const World& world, const Trajectory& trajectory,
                                const Eigen::Isometry3d& body_from_lidar,
-                               const LidarSimConfig& config)
+                               const LidarSimConfig& config, LidarScene scene)
     : world_(world),
       trajectory_(trajectory),
       body_from_lidar_(body_from_lidar),
       config_(config),
+      scene_(scene),
+      start_sensor_ns_(config.clock.to_sensor(config.start_ns)),
       rng_(config.seed) {
   validate(config_);
 }
 
 core::TimeNs LidarSimulator::next_packet_time() const noexcept {
-  return config_.start_ns + static_cast<core::TimeNs>(next_packet_) * kVlp16PacketNs;
+  return config_.clock.to_true(start_sensor_ns_ +
+                               static_cast<core::TimeNs>(next_packet_) * kVlp16PacketNs);
 }
 
 double LidarSimulator::azimuth_deg(core::TimeNs t) const noexcept {
@@ -65,74 +68,135 @@ Eigen::Isometry3d LidarSimulator::world_from_lidar(core::TimeNs t) const noexcep
 
 LidarPacketInfo LidarSimulator::next_packet(Vlp16DataPacket& packet, core::TimeNs& send_time,
                                             std::span<RayTruth> truth) noexcept {
-  const core::TimeNs t0 = next_packet_time();
+  const SensorClock& clock = config_.clock;
+  const core::TimeNs s0 =
+      start_sensor_ns_ + static_cast<core::TimeNs>(next_packet_) * kVlp16PacketNs;
+  const core::TimeNs t0 = clock.to_true(s0);
+  const core::TimeNs t_end = clock.to_true(s0 + kVlp16PacketNs);
+  const Eigen::Isometry3d pose0 = world_from_lidar(t0);
+  const Eigen::Isometry3d pose1 = world_from_lidar(t_end);
+  const Eigen::Quaterniond q0(pose0.linear()), q1(pose1.linear());
+  const double span = static_cast<double>(t_end - t0);
+  if (scene_.objects != nullptr) objects_now_.update(*scene_.objects, t0);
   const bool want_truth = truth.size() >= kVlp16RecordsPerPacket;
   RayTruth scratch;
   for (std::size_t b = 0; b < kVlp16Blocks; ++b) {
     Vlp16Block& block = blocks_[b];
-    block.azimuth_deg = azimuth_deg(t0 + vlp16_firing_offset_ns(b, 0, 0));
+    block.azimuth_deg = azimuth_deg(clock.to_true(s0 + vlp16_firing_offset_ns(b, 0, 0)));
     for (std::size_t f = 0; f < kVlp16SequencesPerBlock; ++f) {
       for (std::size_t k = 0; k < kVlp16Lasers; ++k) {
         const std::size_t record = f * kVlp16Lasers + k;
-        const core::TimeNs t = t0 + vlp16_firing_offset_ns(b, f, k);
+        const core::TimeNs t = clock.to_true(s0 + vlp16_firing_offset_ns(b, f, k));
         RayTruth& out = want_truth ? truth[b * kVlp16RecordsPerBlock + record] : scratch;
-        block.records[record] = fire(t, azimuth_deg(t), k, out);
+        const double a = static_cast<double>(t - t0) / span;
+        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+        pose.linear() = q0.slerp(a, q1).toRotationMatrix();
+        pose.translation() = (1.0 - a) * pose0.translation() + a * pose1.translation();
+        block.records[record] = fire(pose, t, azimuth_deg(t), k, out);
       }
     }
   }
-  const core::TimeNs sensor_ns = t0 + config_.clock_offset_ns;
   const auto timestamp_us =
-      static_cast<std::uint32_t>(floor_mod(sensor_ns, core::kNsPerHour) / core::kNsPerUs);
+      static_cast<std::uint32_t>(floor_mod(clock.to_sensor(t0), core::kNsPerHour) / core::kNsPerUs);
   encode_vlp16_data_packet(blocks_, timestamp_us, packet);
-  send_time = t0 + kVlp16PacketNs;
+  send_time = t_end;
   ++next_packet_;
   ++stats_.packets;
   return {t0, timestamp_us};
 }
 
-Vlp16Record LidarSimulator::fire(core::TimeNs t, double azimuth, std::size_t laser,
-                                 RayTruth& truth) noexcept {
-  const Eigen::Isometry3d pose = world_from_lidar(t);
+const Hit* LidarSimulator::find_surface(const Ray& ray, core::TimeNs t) noexcept {
+  float limit = config_.max_range_m;
+  const Hit* moving = nullptr;
+  if (scene_.objects != nullptr) {
+    if (const std::optional<MovingHit> m = objects_now_.cast(ray, limit, t)) {
+      moving_hit_ = m->hit;
+      moving = &moving_hit_;
+      limit = m->hit.distance;
+    }
+  }
+  // Only crossings before the box are considered, so no pass is drawn or counted behind it.
+  const std::size_t count = world_.cast_all(ray, limit, hits_);
+  for (std::size_t i = 0; i < count; ++i) {
+    const Hit& h = hits_[i];
+    if (h.material.opaque() || uniform_(rng_) >= h.material.lidar_pass_probability) return &h;
+    ++stats_.passed_crossings;
+  }
+  return moving;
+}
+
+Vlp16Record LidarSimulator::fire(const Eigen::Isometry3d& pose, core::TimeNs t, double azimuth,
+                                 std::size_t laser, RayTruth& truth) noexcept {
   const Eigen::Vector3d direction =
       pose.linear() * vlp16_beam_direction(kVlp16ElevationDeg[laser], azimuth);
   const Ray ray{pose.translation().cast<float>(), direction.cast<float>()};
 
-  const std::size_t count = world_.cast_all(ray, config_.max_range_m, hits_);
-  const Hit* surface = nullptr;
-  for (std::size_t i = 0; i < count && surface == nullptr; ++i) {
-    const Hit& h = hits_[i];
-    if (h.material.opaque() || uniform_(rng_) >= h.material.lidar_pass_probability) {
-      surface = &h;
-    } else {
-      ++stats_.passed_crossings;
+  const Hit* surface = find_surface(ray, t);
+  truth = surface != nullptr ? RayTruth{RayOutcome::kReturned, surface->distance,
+                                        surface->primitive_id, SmokeFate::kClear}
+                             : RayTruth{RayOutcome::kNoSurface, 0.0f, 0, SmokeFate::kClear};
+  if (surface != nullptr && MovingObjects::is_moving_id(surface->primitive_id)) {
+    ++stats_.moving_hits;
+  }
+
+  if (scene_.smoke != nullptr) {
+    const float reach = surface != nullptr ? surface->distance : config_.max_range_m;
+    const SmokeOutcome smoke = scene_.smoke->decide(ray, reach, t, rng_);
+    truth.smoke = smoke.fate;
+    if (smoke.fate == SmokeFate::kLost) {
+      truth.outcome = RayOutcome::kSmokeLost;
+      ++stats_.smoke_lost;
+      return {};
+    }
+    if (smoke.fate == SmokeFate::kEarlyReturn) {
+      const std::optional<double> range = measured_range(smoke.distance);
+      if (!range) {
+        truth.outcome = RayOutcome::kOutOfRange;
+        ++stats_.out_of_range;
+        return {};
+      }
+      truth.outcome = RayOutcome::kSmokeReturn;
+      ++stats_.smoke_returns;
+      return {*range, smoke.reflectivity};
     }
   }
+
   if (surface == nullptr) {
-    truth = {RayOutcome::kNoSurface, 0.0f, 0};
     ++stats_.no_surface;
     return {};
   }
-  truth = {RayOutcome::kReturned, surface->distance, surface->primitive_id};
+  return surface_return(ray, *surface, truth);
+}
 
-  const double cos_incidence = std::abs(static_cast<double>(ray.direction.dot(surface->normal)));
-  const std::uint8_t reflectivity = surface->material.lidar_reflectivity;
+Vlp16Record LidarSimulator::surface_return(const Ray& ray, const Hit& surface,
+                                           RayTruth& truth) noexcept {
+  const double cos_incidence = std::abs(static_cast<double>(ray.direction.dot(surface.normal)));
+  const std::uint8_t reflectivity = surface.material.lidar_reflectivity;
   const double p_drop = dropout_probability(config_.returns, reflectivity, cos_incidence);
   if (p_drop > 0.0 && uniform_(rng_) < p_drop) {
     truth.outcome = RayOutcome::kDropped;
     ++stats_.dropped;
     return {};
   }
-  double range = surface->distance;
-  if (config_.range_noise && config_.range_noise_sigma_m > 0.0) {
-    range += config_.range_noise_sigma_m * normal_(rng_);
-  }
-  if (!(range > 0.0 && range <= config_.max_range_m)) {
+  const std::optional<double> range = measured_range(surface.distance);
+  if (!range) {
     truth.outcome = RayOutcome::kOutOfRange;
     ++stats_.out_of_range;
     return {};
   }
   ++stats_.returned;
-  return {range, reported_reflectivity(config_.returns, reflectivity, cos_incidence)};
+  return {*range, reported_reflectivity(config_.returns, reflectivity, cos_incidence)};
+}
+
+std::optional<double> LidarSimulator::measured_range(double distance) noexcept {
+  double range = distance;
+  if (config_.range_noise && config_.range_noise_sigma_m > 0.0) {
+    range += config_.range_noise_sigma_m * normal_(rng_);
+  }
+  // Under half a distance step the encoder would send "no return": counted here, so the truth
+  // never claims a range the record does not carry (smoke returns can start at the lens).
+  if (!(range >= 0.5 * kVlp16DistanceStepM && range <= config_.max_range_m)) return std::nullopt;
+  return range;
 }
 
 }  // namespace lrodom::sim

@@ -7,9 +7,9 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <numbers>
 
 #include "core/common/time.hpp"
+#include "tools/sim/motion/angles.hpp"
 
 namespace lrodom::sim {
 
@@ -40,7 +40,6 @@ constexpr core::TimeNs vlp16_firing_offset_ns(std::size_t block, std::size_t seq
 // Unit beam direction in the LiDAR frame (x forward, y left, z up). Velodyne counts azimuth
 // clockwise seen from above, hence the minus on y.
 inline Eigen::Vector3d vlp16_beam_direction(double elevation_deg, double azimuth_deg) {
-  constexpr double kDegToRad = std::numbers::pi / 180.0;
   const double el = elevation_deg * kDegToRad;
   const double az = azimuth_deg * kDegToRad;
   return {std::cos(el) * std::cos(az), -std::cos(el) * std::sin(az), std::sin(el)};

@@ -16,12 +16,12 @@
 #include <random>
 
 #include "core/common/time.hpp"
+#include "tools/sim/motion/angles.hpp"
 #include "tools/sim/motion/trajectory.hpp"
 
 namespace lrodom::sim {
 
 inline constexpr double kStandardGravity = 9.81;  // m/s^2, the g the issue and the tests use
-inline constexpr double kDegToRad = 0.017453292519943295;
 
 struct ImuNoiseConfig {
   double gyro_noise_density = 0.007 * kDegToRad;                    // rad/s/sqrt(Hz)

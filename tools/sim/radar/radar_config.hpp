@@ -9,13 +9,11 @@
 #include <Eigen/Geometry>
 #include <cstddef>
 #include <cstdint>
-#include <numbers>
 
 #include "core/common/time.hpp"
+#include "tools/sim/motion/angles.hpp"
 
 namespace lrodom::sim {
-
-inline constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 struct RadarConfig {
   // T_br, the radar's pose in the body (IMU) frame: p_body = radar_in_body * p_radar.

@@ -20,11 +20,11 @@ double incidence_loss_db(double cos_incidence) noexcept {
 }  // namespace
 
 RadarSimulator::RadarSimulator(const RadarConfig& config, const Trajectory& trajectory,
-                               const World& world, PrimitiveVelocity velocity)
+                               const World& world, const MovingObjects* objects)
     : config_(config),
       trajectory_(trajectory),
       world_(world),
-      velocity_(std::move(velocity)),
+      objects_(objects),
       rng_(config.seed) {
   validate(config_);
   walls_ = find_mirror_walls(world_, config_.min_ghost_wall_area_m2);
@@ -40,14 +40,8 @@ RadarSimulator::RadarSimulator(const RadarConfig& config, const Trajectory& traj
 
 std::size_t RadarSimulator::simulate_cycle(TimeNs t, std::vector<drivers::can::CanFrame>& frames,
                                            std::vector<RadarTargetTruth>& truth) {
-  return simulate_cycle(t, world_, frames, truth);
-}
-
-std::size_t RadarSimulator::simulate_cycle(TimeNs t, const World& world,
-                                           std::vector<drivers::can::CanFrame>& frames,
-                                           std::vector<RadarTargetTruth>& truth) {
   const RadarMotion motion = radar_motion(trajectory_.state(t), config_.radar_in_body);
-  cast_candidates(world, motion);
+  cast_candidates(motion, t);
 
   // Spurious targets are a fraction of what the list would hold; when it is full they take the
   // place of the weakest-drawn surface targets, as in a sensor whose list length is fixed.
@@ -61,7 +55,7 @@ std::size_t RadarSimulator::simulate_cycle(TimeNs t, const World& world,
   select_weighted(candidate_power_, surface, rng_, keys_, chosen_);
 
   unsorted_.clear();
-  for (const std::size_t i : chosen_) add_surface_target(candidates_[i], motion, t, unsorted_);
+  for (const std::size_t i : chosen_) add_surface_target(candidates_[i], motion, unsorted_);
   const std::size_t real = unsorted_.size();
   // Most surface targets have no image (they lie on the wall, or their image falls outside the
   // view), so each ghost tries a few random sources before it is given up: ghosts then reach
@@ -72,7 +66,7 @@ std::size_t RadarSimulator::simulate_cycle(TimeNs t, const World& world,
       const auto pick =
           std::min(real - 1, static_cast<std::size_t>(uniform_(rng_) * static_cast<double>(real)));
       const RadarTargetTruth source = unsorted_[pick];  // a copy: add_ghost appends
-      if (add_ghost(source, candidates_[chosen_[pick]], motion, t, unsorted_)) break;
+      if (add_ghost(source, candidates_[chosen_[pick]], motion, unsorted_)) break;
     }
   }
   for (std::size_t c = 0; c < clutter; ++c) add_clutter(unsorted_);
@@ -90,13 +84,15 @@ std::size_t RadarSimulator::simulate_cycle(TimeNs t, const World& world,
   return truth.size();
 }
 
-void RadarSimulator::cast_candidates(const World& world, const RadarMotion& motion) {
+void RadarSimulator::cast_candidates(const RadarMotion& motion, TimeNs t) {
   candidates_.clear();
   candidate_power_.clear();
   const Eigen::Matrix3d rotation = motion.world_from_radar.linear();
   const Eigen::Vector3d origin = motion.world_from_radar.translation();
   const double az_step = 2.0 * config_.azimuth_half_fov_rad / config_.azimuth_rays;
   const double el_step = 2.0 * config_.elevation_half_fov_rad / config_.elevation_rays;
+  const auto max_range = static_cast<float>(config_.max_range_m);
+  if (objects_ != nullptr) objects_now_.update(*objects_, t);
   for (int i = 0; i < config_.azimuth_rays; ++i) {
     for (int j = 0; j < config_.elevation_rays; ++j) {
       Spherical direction;
@@ -105,7 +101,14 @@ void RadarSimulator::cast_candidates(const World& world, const RadarMotion& moti
       direction.elevation_rad = -config_.elevation_half_fov_rad + (j + uniform_(rng_)) * el_step;
       const Eigen::Vector3d d = rotation * from_spherical(direction);
       const Ray ray{origin.cast<float>(), d.cast<float>().normalized()};
-      const std::optional<Hit> hit = world.cast(ray, static_cast<float>(config_.max_range_m));
+      std::optional<Hit> hit = world_.cast(ray, max_range);
+      Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+      if (objects_ != nullptr) {
+        if (const auto moving = objects_now_.cast(ray, hit ? hit->distance : max_range, t)) {
+          hit = moving->hit;
+          velocity = moving->velocity.cast<double>();
+        }
+      }
       // A surface nearer than the minimum range is not reported but still hides what is behind.
       if (!hit || hit->distance < config_.min_range_m) continue;
       double rcs =
@@ -114,7 +117,7 @@ void RadarSimulator::cast_candidates(const World& world, const RadarMotion& moti
       const double power = received_power_db(rcs, hit->distance, config_.power_at_1m_db);
       if (power - config_.noise_floor_db < config_.min_snr_db) continue;
       candidates_.push_back(
-          {origin + static_cast<double>(hit->distance) * d, hit->primitive_id, rcs});
+          {origin + static_cast<double>(hit->distance) * d, velocity, hit->primitive_id, rcs});
       candidate_power_.push_back(power);
     }
   }
@@ -127,33 +130,27 @@ std::size_t RadarSimulator::random_count(double expected) {
   return static_cast<std::size_t>(whole) + (extra ? 1 : 0);
 }
 
-Eigen::Vector3d RadarSimulator::velocity_of(std::uint32_t primitive_id, TimeNs t) const {
-  return velocity_ ? velocity_(primitive_id, t) : Eigen::Vector3d::Zero();
-}
-
-void RadarSimulator::add_surface_target(const Candidate& c, const RadarMotion& motion, TimeNs t,
+void RadarSimulator::add_surface_target(const Candidate& c, const RadarMotion& motion,
                                         std::vector<RadarTargetTruth>& truth) {
-  const Eigen::Vector3d velocity = velocity_of(c.primitive_id, t);
   RadarTargetTruth target;
   target.kind = RadarTargetKind::kSurface;
   target.primitive_id = c.primitive_id;
-  target.moving = !velocity.isZero(0.0);
+  target.moving = !c.world_velocity.isZero(0.0);
   target.position = motion.world_from_radar.inverse() * c.world_position;
-  const Eigen::Vector3d velocity_radar = motion.world_from_radar.linear().transpose() * velocity;
+  const Eigen::Vector3d velocity_radar =
+      motion.world_from_radar.linear().transpose() * c.world_velocity;
   target.radial_speed_mps = radial_speed(target.position, velocity_radar, motion.velocity);
   measure(target, c.rcs_dbsm);
   truth.push_back(target);
 }
 
 bool RadarSimulator::add_ghost(const RadarTargetTruth& source, const Candidate& c,
-                               const RadarMotion& motion, TimeNs t,
-                               std::vector<RadarTargetTruth>& truth) {
+                               const RadarMotion& motion, std::vector<RadarTargetTruth>& truth) {
   const Eigen::Vector3d radar = motion.world_from_radar.translation();
-  const Eigen::Vector3d velocity = velocity_of(c.primitive_id, t);
   // Of the walls that make an image, the nearest image is the strongest path.
   std::optional<Mirrored> best;
   for (const MirrorWall& wall : walls_) {
-    const auto image = mirror_through(wall, radar, c.world_position, velocity);
+    const auto image = mirror_through(wall, radar, c.world_position, c.world_velocity);
     if (image && (!best || (image->position - radar).squaredNorm() <
                                (best->position - radar).squaredNorm())) {
       best = image;

@@ -5,6 +5,12 @@
 // the list as the sensor's CAN frames. The parameters and their sources are in radar_config.hpp;
 // the selection in target_selection.hpp; the ghosts in multipath.hpp.
 //
+// Each ray meets the static world and the moving objects as they stand at the cycle's instant;
+// the nearer wins. A target carries the world velocity of the very point it lies on (zero on the
+// static world, MovingHit::velocity on an object, so a turning car's front and back differ), and
+// so does its ghost. Only the static world's walls make ghosts. Smoke is not modelled here: the
+// radar's wavelength passes it (smoke_volume.hpp).
+//
 // Per cycle the one random stream is drawn in a fixed order (per ray its jitter and RCS
 // fluctuation, then the spurious counts, the selection, and per target its noise: surface
 // targets, ghosts, clutter), so one seed gives one output. After construction a cycle
@@ -13,7 +19,6 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
-#include <functional>
 #include <random>
 #include <utility>
 #include <vector>
@@ -25,31 +30,23 @@
 #include "tools/sim/radar/radar_config.hpp"
 #include "tools/sim/radar/radar_geometry.hpp"
 #include "tools/sim/radar/radar_target.hpp"
+#include "tools/sim/scene/moving_objects.hpp"
+#include "tools/sim/scene/moving_objects_snapshot.hpp"
 #include "tools/sim/world/world.hpp"
 
 namespace lrodom::sim {
 
-// The world velocity of primitive `primitive_id` at time t, for moving objects. Without a hook
-// every primitive is static.
-using PrimitiveVelocity = std::function<Eigen::Vector3d(std::uint32_t primitive_id, TimeNs t)>;
-
 class RadarSimulator {
  public:
-  // Keeps references to trajectory and world, which must outlive it. Throws std::invalid_argument
-  // for a bad config (validate()).
+  // Keeps references to trajectory, world and objects (null: none move), which must outlive it.
+  // Throws std::invalid_argument for a bad config (validate()).
   RadarSimulator(const RadarConfig& config, const Trajectory& trajectory, const World& world,
-                 PrimitiveVelocity velocity = {});
+                 const MovingObjects* objects = nullptr);
 
   // Measures at t: replaces `frames` with the cycle's 3 + 2 n frames (header mux 0, 1, 2, then
   // part A and part B of each target) and `truth` with the n targets in frame order, and returns
   // n. The frames' time_ns is t + frame_ready_delay_ns, for the bus scheduler to replace.
   std::size_t simulate_cycle(TimeNs t, std::vector<drivers::can::CanFrame>& frames,
-                             std::vector<RadarTargetTruth>& truth);
-
-  // The same against another world, for scenes that rebuild theirs as objects move. Ghost walls
-  // come from the constructor's world.
-  std::size_t simulate_cycle(TimeNs t, const World& world,
-                             std::vector<drivers::can::CanFrame>& frames,
                              std::vector<RadarTargetTruth>& truth);
 
   const RadarConfig& config() const noexcept { return config_; }
@@ -58,25 +55,26 @@ class RadarSimulator {
  private:
   struct Candidate {
     Eigen::Vector3d world_position;
+    Eigen::Vector3d world_velocity;  // of the surface point, world frame
     std::uint32_t primitive_id;
     double rcs_dbsm;
   };
 
-  void cast_candidates(const World& world, const RadarMotion& motion);
+  void cast_candidates(const RadarMotion& motion, TimeNs t);
   std::size_t random_count(double expected);
-  void add_surface_target(const Candidate& c, const RadarMotion& motion, TimeNs t,
+  void add_surface_target(const Candidate& c, const RadarMotion& motion,
                           std::vector<RadarTargetTruth>& truth);
   // Whether the source had an image to add.
   bool add_ghost(const RadarTargetTruth& source, const Candidate& c, const RadarMotion& motion,
-                 TimeNs t, std::vector<RadarTargetTruth>& truth);
+                 std::vector<RadarTargetTruth>& truth);
   void add_clutter(std::vector<RadarTargetTruth>& truth);
   void measure(RadarTargetTruth& target, double rcs_dbsm);
-  Eigen::Vector3d velocity_of(std::uint32_t primitive_id, TimeNs t) const;
 
   RadarConfig config_;
   const Trajectory& trajectory_;
   const World& world_;
-  PrimitiveVelocity velocity_;
+  const MovingObjects* objects_;
+  MovingObjectsSnapshot objects_now_;  // the objects at the cycle's instant
   std::vector<MirrorWall> walls_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};

@@ -11,7 +11,7 @@
 namespace lrodom::sim {
 
 enum class RadarTargetKind : std::uint8_t {
-  kSurface,  // a real scatterer on a world primitive
+  kSurface,  // a real scatterer on a world primitive or a moving object
   kGhost,    // a multipath image of a surface target behind a wall
   kClutter,  // a spurious detection with no physical cause
 };
@@ -20,10 +20,10 @@ inline constexpr std::uint32_t kNoPrimitive = std::numeric_limits<std::uint32_t>
 
 struct RadarTargetTruth {
   RadarTargetKind kind = RadarTargetKind::kSurface;
-  // The primitive hit (World's id; World::kGroundId for the ground); for a ghost, the primitive
-  // of the target it mirrors; kNoPrimitive for clutter.
+  // The primitive hit (World's id, World::kGroundId for the ground, or a MovingObjects id); for a
+  // ghost, the primitive of the target it mirrors; kNoPrimitive for clutter.
   std::uint32_t primitive_id = kNoPrimitive;
-  bool moving = false;  // the velocity hook gave the primitive a non-zero velocity
+  bool moving = false;  // the point hit had a non-zero world velocity
   // Noise-free, radar frame: the scatterer (a ghost: the image; clutter: what it reports).
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   double range_m = 0;

@@ -5,6 +5,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_library(lrodom_sim_scene STATIC
   moving_object.cpp
   moving_objects.cpp
+  moving_objects_snapshot.cpp
   smoke_volume.cpp
   smoke_field.cpp)
 target_include_directories(lrodom_sim_scene PUBLIC ${PROJECT_SOURCE_DIR})

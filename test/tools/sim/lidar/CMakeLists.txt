@@ -1,5 +1,5 @@
 add_executable(test_sim_lidar test_lidar_return_model.cpp test_lidar_simulator.cpp
-  test_lidar_stream.cpp)
+  test_lidar_stream.cpp test_lidar_scene.cpp)
 target_link_libraries(test_sim_lidar PRIVATE lrodom_sim_lidar lrodom_drivers_velodyne
   GTest::gtest_main)
 lrodom_target_warnings(test_sim_lidar)

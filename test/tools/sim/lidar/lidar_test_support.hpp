@@ -46,6 +46,19 @@ inline LidarSimConfig exact_config() {
   return c;
 }
 
+// True time (s) of record `record` (block * 32 + k) of a packet whose first firing is at
+// first_firing_ns, from the manual's timing alone, for a sensor clock without drift: block b
+// fires b * 110.592 us in, sequence k / 16 another 55.296 us, laser k % 16 another 2.304 us.
+inline double firing_time_s(core::TimeNs first_firing_ns, std::size_t record) {
+  const std::size_t b = record / 32;
+  const std::size_t k = record % 32;
+  return static_cast<double>(first_firing_ns) * 1e-9 + static_cast<double>(b) * 110.592e-6 +
+         static_cast<double>(k / 16) * 55.296e-6 + static_cast<double>(k % 16) * 2.304e-6;
+}
+
+// The head azimuth (rad, clockwise from x) at true time t_s for 600 rpm from 0 at t = 0.
+inline double azimuth_at_600rpm(double t_s) { return 3600.0 * t_s * kDeg; }
+
 // One packet as the project's driver decodes it.
 inline drivers::velodyne::DecodedPacket decode(const Vlp16DataPacket& bytes,
                                                std::uint32_t* timestamp_us = nullptr) {

@@ -107,7 +107,7 @@ TEST(LidarSimulator, MovingSensorPointsLandOnTheWallWithPerFiringPoses) {
   const World world(std::nullopt, {wall_at(20.0f)});
   LidarSimConfig config = exact_config();
   config.start_ns = 1'200'000'000;  // at cruise speed
-  config.clock_offset_ns = 123'456'789;
+  config.clock.offset_ns = 123'456'789;
   LidarSimulator sim(world, moving, body_from_lidar, config);
 
   // The true pose from the trajectory and the extrinsic, built here and not by the simulator.
@@ -269,7 +269,7 @@ TEST(LidarSimulator, TimestampIsTheSensorClockPastTheHour) {
   LidarSimConfig config = exact_config();
   constexpr core::TimeNs kHour = 3'600'000'000'000;
   config.start_ns = 5 * kHour - 2'000'000;  // 2 ms before the true hour
-  config.clock_offset_ns = -1'500'250;      // sensor clock 1.50025 ms behind
+  config.clock.offset_ns = -1'500'250;      // sensor clock 1.50025 ms behind
   LidarSimulator sim(world, still, lidar_above_body(1.8), config);
   std::vector<std::uint32_t> stamps;
   for (int n = 0; n < 4; ++n) {
@@ -283,6 +283,69 @@ TEST(LidarSimulator, TimestampIsTheSensorClockPastTheHour) {
   EXPECT_EQ(stamps[1], 3'599'997'826u);
   EXPECT_EQ(stamps[2], 3'599'999'153u);
   EXPECT_EQ(stamps[3], 481u);
+}
+
+TEST(LidarSimulator, DriftingClockPacesAndStampsThePackets) {
+  const World world(std::nullopt, {});
+  const Trajectory still = standing_still();
+  LidarSimConfig config = exact_config();
+  config.start_ns = 1'000'000'400;
+  // sensor(t) = t + 2 s + 50e-6 (t - 0.5 s): at start_ns 3'000'025'400 ns (+25'000.02 ns drift).
+  config.clock = SensorClock{2'000'000'000, 50.0, 500'000'000};
+  LidarSimulator sim(world, still, lidar_above_body(1.8), config);
+  constexpr double kPeriod = 1'327'104.0;
+  constexpr double kRate = 1.0 + 50e-6;
+  std::vector<LidarPacketInfo> infos;
+  core::TimeNs previous_send = 0;
+  for (int n = 0; n <= 1000; ++n) {
+    const core::TimeNs predicted = sim.next_packet_time();
+    Vlp16DataPacket bytes;
+    core::TimeNs send = 0;
+    const LidarPacketInfo info = sim.next_packet(bytes, send, {});
+    EXPECT_EQ(info.first_firing_ns, predicted);
+    if (n > 0) {
+      EXPECT_EQ(previous_send, info.first_firing_ns) << "packet " << n;
+    }
+    previous_send = send;
+    // Paced by the sensor clock: sensor time s_n = 3'000'025'400 + n * period, true time
+    // 0.5 s + (s_n - 2 s - 0.5 s) / (1 + 50e-6); the stamp is s_n to within the 1 ns rounding.
+    const double s_n = 3'000'025'400.0 + n * kPeriod;
+    const double t_n = 500'000'000.0 + (s_n - 2'500'000'000.0) / kRate;
+    EXPECT_NEAR(static_cast<double>(info.first_firing_ns), t_n, 0.5 + 1e-6) << "packet " << n;
+    EXPECT_GE(info.timestamp_us, static_cast<std::uint32_t>(std::floor((s_n - 1.0) / 1000.0)));
+    EXPECT_LE(info.timestamp_us, static_cast<std::uint32_t>(std::floor((s_n + 1.0) / 1000.0)));
+    if (n > 0) {
+      const double spacing =
+          static_cast<double>(info.first_firing_ns - infos.back().first_firing_ns);
+      EXPECT_NEAR(spacing, kPeriod / kRate, 1.0) << "packet " << n;
+    }
+    infos.push_back(info);
+  }
+  // s_n sits 400 + 104 n ns past a microsecond for these, far from the rounding edge.
+  EXPECT_EQ(infos[0].timestamp_us, 3'000'025u);
+  EXPECT_EQ(infos[1].timestamp_us, 3'001'352u);
+  EXPECT_EQ(infos[1000].timestamp_us, 4'327'129u);
+  // 1000 periods of the fast clock are 66.35 us short of 1000 true periods.
+  EXPECT_NEAR(static_cast<double>(infos[1000].first_firing_ns - infos[0].first_firing_ns),
+              1000.0 * kPeriod / kRate, 1.0);
+}
+
+TEST(LidarSimulator, ClockWithoutDriftKeepsTheNominalPeriod) {
+  const World world(std::nullopt, {});
+  const Trajectory still = standing_still();
+  LidarSimConfig config = exact_config();
+  config.start_ns = 20'000'000'123;
+  config.clock.offset_ns = -7'000'000'000;
+  LidarSimulator sim(world, still, lidar_above_body(1.8), config);
+  for (int n = 0; n < 10; ++n) {
+    Vlp16DataPacket bytes;
+    core::TimeNs send = 0;
+    const LidarPacketInfo info = sim.next_packet(bytes, send, {});
+    const core::TimeNs expected = 20'000'000'123 + n * 1'327'104;
+    EXPECT_EQ(info.first_firing_ns, expected);
+    EXPECT_EQ(send, expected + 1'327'104);
+    EXPECT_EQ(info.timestamp_us, static_cast<std::uint32_t>((expected - 7'000'000'000) / 1000));
+  }
 }
 
 TEST(LidarSimulator, RejectsABadConfiguration) {

@@ -6,6 +6,7 @@
 
 #include "drivers/smartmicro/radar_cycle_assembler.hpp"
 #include "tools/sim/radar/radar_simulator.hpp"
+#include "tools/sim/scene/moving_objects.hpp"
 
 namespace lrodom::sim {
 namespace {
@@ -300,14 +301,28 @@ TEST(RadarSimulator, SameSeedSameFramesOtherSeedOtherFrames) {
   EXPECT_TRUE(any_difference);
 }
 
-TEST(RadarSimulator, MovingPrimitiveGetsItsDoppler) {
-  // A static radar; the wall (primitive 0) comes towards it at 2 m/s along world -x.
+// One moving box on a straight path from `from` to `to` (footprint centre) at speed_mps, at
+// `from` at t = 0; its x is its heading, along the path.
+MovingObjects one_box(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double speed_mps,
+                      const Eigen::Vector3d& size) {
+  MovingObjectConfig c;
+  c.kind = ObjectKind::kCar;
+  c.waypoints = {from, to};
+  c.speed_mps = speed_mps;
+  c.size = size;
+  c.material.radar_rcs_dbsm = 15.0f;
+  std::vector<MovingObject> list;
+  list.emplace_back(c);
+  return MovingObjects(std::move(list));
+}
+
+TEST(RadarSimulator, MovingObjectGetsItsDoppler) {
+  // A static radar; a wall-sized box (1 m deep, 60 m wide, 30 m high) comes towards it at 2 m/s
+  // along world -x, its face at x = 10 at t = 0.
   const Trajectory trajectory = standing();
-  std::vector<Solid> solids{wall_at(10.0f)};
-  const World world(std::nullopt, std::move(solids));
-  RadarSimulator radar(quiet(), trajectory, world, [](std::uint32_t id, core::TimeNs) {
-    return id == 0 ? Eigen::Vector3d(-2, 0, 0) : Eigen::Vector3d::Zero();
-  });
+  const World world(std::nullopt, {});
+  const MovingObjects objects = one_box({10.5, 0, -15}, {-30, 0, -15}, 2.0, {1.0, 60.0, 30.0});
+  RadarSimulator radar(quiet(), trajectory, world, &objects);
   sm::RadarCycleAssembler assembler(sm::RadarCycleConfig{});
   std::vector<CanFrame> frames;
   std::vector<RadarTargetTruth> truth;
@@ -317,10 +332,66 @@ TEST(RadarSimulator, MovingPrimitiveGetsItsDoppler) {
   ASSERT_GT(scan->count, 0u);
   for (std::size_t i = 0; i < scan->count; ++i) {
     EXPECT_TRUE(truth[i].moving);
+    EXPECT_EQ(truth[i].primitive_id, MovingObjects::id_of(0));
+    EXPECT_NEAR(truth[i].position.x(), 10.0, 1e-4);
     const core::RadarPoint& p = scan->points[i];
     const double ux = p.x / p.range_m;
     EXPECT_NEAR(p.radial_speed_mps, -2.0 * ux, kSpeedHalfStep + 2.0 * 2e-3);
   }
+}
+
+TEST(RadarSimulator, CarCrossingAheadOfAMovingRadar) {
+  // The vehicle drives along +x at 4 m/s (cruise from 2 s on); the radar sits 1 m ahead of the
+  // body and 0.5 m up, looking forward. A car crosses 40 m down the road along -y at 6 m/s, at
+  // y = 0 at 5 s, with a wall behind it at x = 60.
+  TrajectoryConfig tc;
+  tc.waypoints = {{0, 0, 0}, {200, 0, 0}};
+  tc.speed.cruise_speed_mps = 4.0;
+  tc.speed.ramp_duration_s = 2.0;
+  const Trajectory trajectory(tc);
+  const World world(std::nullopt, {wall_at(60.0f)});
+  const core::TimeNs t = 5 * core::kNsPerSec;
+  const MovingObjects objects =
+      one_box({40, 30, -0.75}, {40, -30, -0.75}, 6.0, {4.5, 1.8, 1.5});  // 30 m on at 5 s
+  RadarConfig config = quiet();
+  config.radar_in_body.translation() = Eigen::Vector3d(1.0, 0.0, 0.5);
+  RadarSimulator radar(config, trajectory, world, &objects);
+  std::vector<CanFrame> frames;
+  std::vector<RadarTargetTruth> truth;
+  radar.simulate_cycle(t, frames, truth);
+
+  // From the trajectory: at cruise on the straight line the radar moves at (4, 0, 0) in the
+  // world, and its frame is the world's axes, shifted to its position.
+  const BodyState b = trajectory.state(t);
+  ASSERT_NEAR(b.velocity.x(), 4.0, 1e-9);
+  ASSERT_NEAR(b.velocity.y(), 0.0, 1e-9);
+  const Eigen::Vector3d v_radar(4.0, 0.0, 0.0);
+  const Eigen::Vector3d v_car(0.0, -6.0, 0.0);
+  const Eigen::Vector3d radar_position = b.position + Eigen::Vector3d(1.0, 0.0, 0.5);
+  int on_car = 0;
+  int on_wall = 0;
+  for (const RadarTargetTruth& tr : truth) {
+    const Eigen::Vector3d u = tr.position.normalized();
+    const Eigen::Vector3d world_point = radar_position + tr.position;
+    if (tr.primitive_id == MovingObjects::id_of(0)) {
+      EXPECT_TRUE(tr.moving);
+      // On the car's box: its side towards the radar at x = 39.1, 2.25 m either side of y = 0.
+      EXPECT_GE(world_point.x(), 39.1 - 1e-3);
+      EXPECT_LE(world_point.x(), 40.9 + 1e-3);
+      EXPECT_LE(std::abs(world_point.y()), 2.25 + 1e-3);
+      EXPECT_NEAR(tr.radial_speed_mps, u.dot(v_car - v_radar), 1e-4);
+      ++on_car;
+    } else {
+      EXPECT_EQ(tr.primitive_id, 0u);
+      EXPECT_FALSE(tr.moving);
+      EXPECT_NEAR(world_point.x(), 60.0, 1e-3);
+      EXPECT_NEAR(tr.radial_speed_mps, -u.dot(v_radar), 1e-4);
+      ++on_wall;
+    }
+    EXPECT_EQ(tr.measured.radial_speed_mps, tr.radial_speed_mps);  // noise off
+  }
+  EXPECT_GT(on_car, 10);
+  EXPECT_GT(on_wall, 20);
 }
 
 TEST(RadarSimulator, ClutterAndGhostsAreLabelledAndAFewPercent) {

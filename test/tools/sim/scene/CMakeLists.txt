@@ -1,6 +1,7 @@
 add_executable(test_sim_scene
   test_moving_object.cpp
   test_moving_objects.cpp
+  test_moving_objects_snapshot.cpp
   test_smoke_volume.cpp
   test_smoke_field.cpp)
 target_link_libraries(test_sim_scene PRIVATE lrodom_sim_scene GTest::gtest_main)

@@ -1,0 +1,66 @@
+#include "tools/sim/runner/scan_labels.hpp"
+
+#include <algorithm>
+
+#include "tools/sim/scene/moving_objects.hpp"
+
+namespace lrodom::sim {
+
+ScanLabeler::ScanLabeler(TextOutput& out) : out_(out) {
+  out_.print(
+      "scan,first_ns,last_ns,partial,rays,deleted_rays,returns,surface_rays,smoke_lost,"
+      "smoke_returns,affected_fraction,degraded,moving_hits");
+  for (std::size_t i = 0; i < kSectors; ++i) out_.print(",sector%zu", i);
+  out_.print("\n");
+}
+
+void ScanLabeler::add_packet(const LidarSimulator& lidar, core::TimeNs first_firing_ns,
+                             std::span<const RayTruth> truth, bool deleted) {
+  for (std::size_t b = 0; b < kVlp16Blocks; ++b) {
+    for (std::size_t f = 0; f < kVlp16SequencesPerBlock; ++f) {
+      for (std::size_t k = 0; k < kVlp16Lasers; ++k) {
+        const core::TimeNs t = first_firing_ns + vlp16_firing_offset_ns(b, f, k);
+        const double azimuth = lidar.azimuth_deg(t);
+        // The head turns one way only: a smaller azimuth than the last firing's is the wrap.
+        if (azimuth < previous_azimuth_) {
+          write(scans_ == 0);
+          scan_ = Scan{};
+        }
+        previous_azimuth_ = azimuth;
+        if (scan_.rays == 0) scan_.first_ns = t;
+        scan_.last_ns = t;
+
+        const RayTruth& ray = truth[b * kVlp16RecordsPerBlock + f * kVlp16Lasers + k];
+        ++scan_.rays;
+        scan_.deleted_rays += deleted;
+        scan_.returns += ray.outcome == RayOutcome::kReturned ||
+                         ray.outcome == RayOutcome::kSmokeReturn;
+        const bool surface = ray.distance_m > 0.0f;
+        scan_.moving_hits += surface && MovingObjects::is_moving_id(ray.primitive_id);
+        scan_.smoke.count(surface, ray.smoke);
+        const auto sector = std::min(kSectors - 1, static_cast<std::size_t>(azimuth / 45.0));
+        scan_.sectors[sector].count(surface, ray.smoke);
+      }
+    }
+  }
+}
+
+void ScanLabeler::finish() {
+  if (scan_.rays > 0) write(true);
+}
+
+void ScanLabeler::write(bool partial) {
+  const bool degraded = scan_.smoke.degraded();
+  out_.print("%llu,%lld,%lld,%d,%u,%u,%u,%u,%u,%u,%.4f,%d,%u",
+             static_cast<unsigned long long>(scans_), static_cast<long long>(scan_.first_ns),
+             static_cast<long long>(scan_.last_ns), partial ? 1 : 0, scan_.rays,
+             scan_.deleted_rays, scan_.returns, scan_.smoke.surface_rays, scan_.smoke.lost,
+             scan_.smoke.early_returns, scan_.smoke.affected_fraction(), degraded ? 1 : 0,
+             scan_.moving_hits);
+  for (const ScanSmokeCounts& s : scan_.sectors) out_.print(",%.4f", s.affected_fraction());
+  out_.print("\n");
+  ++scans_;
+  degraded_ += degraded;
+}
+
+}  // namespace lrodom::sim

@@ -1,0 +1,66 @@
+#pragma once
+// The per-scan labels of a run, labels/lidar_scans.csv, one line per revolution of the head:
+//
+//   scan, first_ns, last_ns, partial, rays, deleted_rays, returns, surface_rays, smoke_lost,
+//   smoke_returns, affected_fraction, degraded, moving_hits, sector0 .. sector7
+//
+// A scan runs from azimuth 0 to 360 deg of each laser's own firing azimuth (the drivers' default
+// cut), first_ns and last_ns are its first and last firing on the true time base, partial marks
+// the run's first and last scan, which do not cover a whole turn. rays counts the records fired,
+// deleted_rays those in packets the deletion window left out of the capture, returns the
+// records that carry a range (smoke returns included). surface_rays, smoke_lost, smoke_returns,
+// affected_fraction and degraded follow ScanSmokeCounts (scan_smoke_counts.hpp): degraded when
+// more than 30 % of the rays that would hit a surface were lost to smoke or returned from it.
+// moving_hits counts the rays whose surface is a moving object. sector i is the affected
+// fraction of the surface rays fired at sensor azimuth [45 i, 45 (i + 1)) deg (clockwise from
+// the LiDAR's x axis, as the packets count azimuth), for smoke that blinds part of the view.
+
+#include <array>
+#include <cstdint>
+#include <span>
+
+#include "core/common/time.hpp"
+#include "tools/sim/lidar/lidar_simulator.hpp"
+#include "tools/sim/runner/text_output.hpp"
+#include "tools/sim/scene/scan_smoke_counts.hpp"
+
+namespace lrodom::sim {
+
+class ScanLabeler {
+ public:
+  static constexpr std::size_t kSectors = 8;
+
+  // Writes the header line.
+  explicit ScanLabeler(TextOutput& out);
+
+  // One packet's records, in record order, with its first firing's true time.
+  void add_packet(const LidarSimulator& lidar, core::TimeNs first_firing_ns,
+                  std::span<const RayTruth> truth, bool deleted);
+  // Writes the last scan, marked partial.
+  void finish();
+
+  std::uint64_t scans() const noexcept { return scans_; }
+  std::uint64_t degraded_scans() const noexcept { return degraded_; }
+
+ private:
+  struct Scan {
+    core::TimeNs first_ns = 0;
+    core::TimeNs last_ns = 0;
+    std::uint32_t rays = 0;
+    std::uint32_t deleted_rays = 0;
+    std::uint32_t returns = 0;
+    std::uint32_t moving_hits = 0;
+    ScanSmokeCounts smoke;
+    std::array<ScanSmokeCounts, kSectors> sectors{};
+  };
+
+  void write(bool partial);
+
+  TextOutput& out_;
+  Scan scan_;
+  double previous_azimuth_ = -1.0;
+  std::uint64_t scans_ = 0;
+  std::uint64_t degraded_ = 0;
+};
+
+}  // namespace lrodom::sim
