@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# The main job for now: build lrodom-inspect and decode the bundled real Velodyne capture, as
-# its product id says and as the VLP-16 its cadence shows, writing every point to a CSV.
+# The main job for now: decode the bundled real Velodyne capture (as its product id says, then
+# as the VLP-16 its cadence shows, writing every point to a CSV); then simulate 20 s of the
+# car-park scenario with lrodom-sim and read its LiDAR capture and CAN log back with the same
+# decoders.
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -9,13 +11,21 @@ launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S "$root" -B "$root/build/release" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   "${launcher[@]}" >/dev/null
-cmake --build "$root/build/release" --target lrodom-inspect -j"$(nproc)"
+cmake --build "$root/build/release" --target lrodom-inspect lrodom-sim -j"$(nproc)"
 
 inspect="$root/build/release/tools/inspect/lrodom-inspect"
+sim="$root/build/release/tools/sim/lrodom-sim"
 capture="$root/test/data/hdl32e_real_capture.pcap"
+run() { echo; echo "\$ $*"; "$@"; }
+
 echo
 echo "\$ lrodom-inspect pcap test/data/hdl32e_real_capture.pcap"
 "$inspect" pcap "$capture"
 echo
 echo "\$ lrodom-inspect pcap test/data/hdl32e_real_capture.pcap --model vlp16 --csv build/demo-points.csv"
 "$inspect" pcap "$capture" --model vlp16 --csv "$root/build/demo-points.csv"
+
+out="$root/build/demo-sim"
+run "$sim" --scenario carpark --duration 20 --out "$out"
+run "$inspect" pcap "$out/lidar.pcap"
+run "$inspect" candump "$out/can.log"

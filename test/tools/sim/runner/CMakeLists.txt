@@ -11,3 +11,9 @@ target_link_libraries(test_sim_runner PRIVATE lrodom_sim_runner lrodom_drivers_c
                       lrodom_drivers_velodyne lrodom_drivers_io yaml-cpp GTest::gtest_main)
 lrodom_target_warnings(test_sim_runner)
 gtest_discover_tests(test_sim_runner DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+if(LRODOM_BENCH)
+  add_executable(bench_sim_scenario bench_sim_scenario.cpp)
+  target_link_libraries(bench_sim_scenario PRIVATE lrodom_sim_runner lrodom_sim_scenario)
+  lrodom_target_warnings(bench_sim_scenario)
+endif()
