@@ -51,6 +51,11 @@ core::TimeNs LidarSimulator::next_packet_time() const noexcept {
                                static_cast<core::TimeNs>(next_packet_) * kVlp16PacketNs);
 }
 
+core::TimeNs LidarSimulator::next_send_time() const noexcept {
+  return config_.clock.to_true(start_sensor_ns_ +
+                               static_cast<core::TimeNs>(next_packet_ + 1) * kVlp16PacketNs);
+}
+
 double LidarSimulator::azimuth_deg(core::TimeNs t) const noexcept {
   const double turned =
       360.0 * config_.rpm * static_cast<double>(t - config_.start_ns) / kNsPerMinute;
@@ -96,8 +101,10 @@ LidarPacketInfo LidarSimulator::next_packet(Vlp16DataPacket& packet, core::TimeN
       }
     }
   }
+  // The sensor's own time of the first firing is s0 itself; going through true time and back
+  // could land a nanosecond short of a whole microsecond.
   const auto timestamp_us =
-      static_cast<std::uint32_t>(floor_mod(clock.to_sensor(t0), core::kNsPerHour) / core::kNsPerUs);
+      static_cast<std::uint32_t>(floor_mod(s0, core::kNsPerHour) / core::kNsPerUs);
   encode_vlp16_data_packet(blocks_, timestamp_us, packet);
   send_time = t_end;
   ++next_packet_;
@@ -132,9 +139,9 @@ Vlp16Record LidarSimulator::fire(const Eigen::Isometry3d& pose, core::TimeNs t, 
   const Ray ray{pose.translation().cast<float>(), direction.cast<float>()};
 
   const Hit* surface = find_surface(ray, t);
-  truth = surface != nullptr ? RayTruth{RayOutcome::kReturned, surface->distance,
+  truth = surface != nullptr ? RayTruth{t, RayOutcome::kReturned, surface->distance,
                                         surface->primitive_id, SmokeFate::kClear}
-                             : RayTruth{RayOutcome::kNoSurface, 0.0f, 0, SmokeFate::kClear};
+                             : RayTruth{t, RayOutcome::kNoSurface, 0.0f, 0, SmokeFate::kClear};
   if (surface != nullptr && MovingObjects::is_moving_id(surface->primitive_id)) {
     ++stats_.moving_hits;
   }

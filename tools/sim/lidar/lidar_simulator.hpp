@@ -93,6 +93,7 @@ enum class RayOutcome : std::uint8_t {
 
 // The truth behind one record of a packet, in record order (block * 32 + record).
 struct RayTruth {
+  core::TimeNs time_ns = 0;  // the firing's true time
   RayOutcome outcome = RayOutcome::kNoSurface;
   // True distance to the surface the beam would hit without smoke; 0 iff no surface within max
   // range (so a smoke outcome with 0 is a beam that would have seen nothing anyway).
@@ -140,6 +141,8 @@ class LidarSimulator {
 
   // True time of the next packet's first firing (see the file comment for the pacing).
   core::TimeNs next_packet_time() const noexcept;
+  // True time at which the next packet leaves the sensor (after its last firing).
+  core::TimeNs next_send_time() const noexcept;
   // Head azimuth (deg, [0, 360), clockwise from x) at true time t.
   double azimuth_deg(core::TimeNs t) const noexcept;
   // Where the LiDAR is at true time t: maps LiDAR-frame points into the world frame.

@@ -12,6 +12,7 @@
 
 #include "core/common/time.hpp"
 #include "tools/sim/motion/angles.hpp"
+#include "tools/sim/wire/can_bus_clock.hpp"
 
 namespace lrodom::sim {
 
@@ -70,9 +71,8 @@ struct RadarConfig {
   std::uint64_t seed = 1;
 };
 
-// Worst-case bits of a classic standard-id frame with 8 data bytes: 98 bits from SOF to the end
-// of the CRC, at most (98 - 1) / 4 = 24 stuff bits, the 10-bit tail and 3 bits of intermission.
-inline constexpr unsigned kWorstCaseTargetFrameBits = 98 + 24 + 10 + 3;
+// Worst-case bits of one 8-byte target frame (135: 111 unstuffed, 24 stuff bits at most).
+inline constexpr unsigned kWorstCaseTargetFrameBits = worst_case_frame_bits(8);
 
 // The most targets whose 3 + 2 n frames fit into `bus_share` of one cycle's bus time, capped at
 // the layout's 255.

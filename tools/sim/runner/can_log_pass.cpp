@@ -1,6 +1,8 @@
 #include "tools/sim/runner/can_log_pass.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -38,8 +40,9 @@ class RadarLabels {
         "radial_speed_mps\n");
   }
 
+  // Writes the cycle's lines and adds its ghosts and clutter to the summary.
   void add(std::uint32_t cycle, core::TimeNs t, const Eigen::Vector3d& radar_velocity,
-           const std::vector<RadarTargetTruth>& truth) {
+           const std::vector<RadarTargetTruth>& truth, CanPassSummary& summary) {
     std::size_t surface = 0, moving = 0, ghosts = 0, clutter = 0;
     for (std::size_t i = 0; i < truth.size(); ++i) {
       const RadarTargetTruth& r = truth[i];
@@ -52,6 +55,8 @@ class RadarLabels {
                      r.position.y(), r.position.z(), r.range_m, r.azimuth_rad, r.elevation_rad,
                      r.radial_speed_mps);
     }
+    summary.radar_ghosts += ghosts;
+    summary.radar_clutter += clutter;
     cycles_.print("%u,%lld,%zu,%zu,%zu,%zu,%zu,%.5f,%.5f,%.5f\n", cycle,
                   static_cast<long long>(t), truth.size(), surface, moving, ghosts, clutter,
                   radar_velocity.x(), radar_velocity.y(), radar_velocity.z());
@@ -72,7 +77,8 @@ class RadarLabels {
 CanPassSummary write_can_log(const Scenario& scenario, const std::string& can_log_path,
                              const std::string& labels_dir) {
   std::string error;
-  std::optional<CandumpWriter> log = CandumpWriter::open(can_log_path, error, scenario.can_interface);
+  std::optional<CandumpWriter> log =
+      CandumpWriter::open(can_log_path, error, scenario.can_interface);
   if (!log) throw std::runtime_error(error);
   bool write_ok = true;
   CanBusArbiter bus(kNodes, scenario.can_bit_rate_bps, [&](const drivers::can::CanFrame& f) {
@@ -114,8 +120,9 @@ CanPassSummary write_can_log(const Scenario& scenario, const std::string& can_lo
       const std::uint32_t cycle = radar.cycles();
       radar.simulate_cycle(t, frames, truth);
       for (const auto& f : frames) bus.queue(kRadarNode, f.time_ns, f);
-      const RadarMotion motion = radar_motion(scenario.trajectory.state(t), radar_config.radar_in_body);
-      labels.add(cycle, t, motion.velocity, truth);
+      const RadarMotion motion =
+          radar_motion(scenario.trajectory.state(t), radar_config.radar_in_body);
+      labels.add(cycle, t, motion.velocity, truth, summary);
       ++summary.radar_cycles;
       summary.radar_targets += truth.size();
       radar_clock.advance();

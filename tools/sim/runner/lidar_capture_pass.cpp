@@ -87,8 +87,7 @@ LidarPassSummary write_lidar_capture(const Scenario& scenario, const std::string
 
   for (;;) {
     const bool data_left = lidar.next_packet_time() < scenario.end_ns;
-    const core::TimeNs data_send =
-        data_left ? lidar.next_packet_time() + kVlp16PacketNs : INT64_MAX;
+    const core::TimeNs data_send = data_left ? lidar.next_send_time() : INT64_MAX;
     const core::TimeNs position_send =
         setup.position_packets && position_clock.true_time() < scenario.end_ns
             ? position_clock.true_time()
@@ -97,8 +96,10 @@ LidarPassSummary write_lidar_capture(const Scenario& scenario, const std::string
     if (position_send < data_send) {
       const core::TimeNs sensor = position_clock.sensor_time();
       const BodyState body = scenario.trajectory.state(position_send);
+      // The fix's time is the second the sensor's clock is at, which is UTC when PPS locks it
+      // (the loader requires a zero offset and drift with gps).
       const std::string nmea =
-          setup.gps ? nmea_rmc(position_send, body.position, body.velocity, geo) : std::string();
+          setup.gps ? nmea_rmc(sensor, body.position, body.velocity, geo) : std::string();
       if (!encode_vlp16_position_packet(microseconds_past_hour(sensor),
                                         setup.gps ? kPpsLocked : kPpsAbsent, nmea, position)) {
         throw std::logic_error("GPRMC sentence longer than a position packet holds: " + nmea);
@@ -116,7 +117,7 @@ LidarPassSummary write_lidar_capture(const Scenario& scenario, const std::string
     core::TimeNs send = 0;
     const LidarPacketInfo info = lidar.next_packet(packet, send, truth);
     const bool drop = deleted(setup, info.first_firing_ns);
-    labels.add_packet(lidar, info.first_firing_ns, truth, drop);
+    labels.add_packet(lidar, truth, drop);
     summary.rays += kVlp16RecordsPerPacket;
     if (drop) {
       ++summary.deleted_packets;

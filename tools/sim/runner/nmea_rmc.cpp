@@ -33,7 +33,8 @@ std::string degrees_minutes(double deg, int degree_digits, char positive, char n
 std::string nmea_rmc(core::TimeNs utc_ns, const Eigen::Vector3d& position,
                      const Eigen::Vector3d& velocity, const GeoReference& reference) {
   const double lat0 = reference.latitude_deg * std::numbers::pi / 180.0;
-  const double lat = reference.latitude_deg + position.y() / kEarthRadiusM * 180.0 / std::numbers::pi;
+  const double lat =
+      reference.latitude_deg + position.y() / kEarthRadiusM * 180.0 / std::numbers::pi;
   const double lon = reference.longitude_deg +
                      position.x() / (kEarthRadiusM * std::cos(lat0)) * 180.0 / std::numbers::pi;
   const double speed_knots = std::hypot(velocity.x(), velocity.y()) * kKnotsPerMps;

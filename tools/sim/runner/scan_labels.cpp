@@ -14,34 +14,29 @@ ScanLabeler::ScanLabeler(TextOutput& out) : out_(out) {
   out_.print("\n");
 }
 
-void ScanLabeler::add_packet(const LidarSimulator& lidar, core::TimeNs first_firing_ns,
-                             std::span<const RayTruth> truth, bool deleted) {
-  for (std::size_t b = 0; b < kVlp16Blocks; ++b) {
-    for (std::size_t f = 0; f < kVlp16SequencesPerBlock; ++f) {
-      for (std::size_t k = 0; k < kVlp16Lasers; ++k) {
-        const core::TimeNs t = first_firing_ns + vlp16_firing_offset_ns(b, f, k);
-        const double azimuth = lidar.azimuth_deg(t);
-        // The head turns one way only: a smaller azimuth than the last firing's is the wrap.
-        if (azimuth < previous_azimuth_) {
-          write(scans_ == 0);
-          scan_ = Scan{};
-        }
-        previous_azimuth_ = azimuth;
-        if (scan_.rays == 0) scan_.first_ns = t;
-        scan_.last_ns = t;
-
-        const RayTruth& ray = truth[b * kVlp16RecordsPerBlock + f * kVlp16Lasers + k];
-        ++scan_.rays;
-        scan_.deleted_rays += deleted;
-        scan_.returns += ray.outcome == RayOutcome::kReturned ||
-                         ray.outcome == RayOutcome::kSmokeReturn;
-        const bool surface = ray.distance_m > 0.0f;
-        scan_.moving_hits += surface && MovingObjects::is_moving_id(ray.primitive_id);
-        scan_.smoke.count(surface, ray.smoke);
-        const auto sector = std::min(kSectors - 1, static_cast<std::size_t>(azimuth / 45.0));
-        scan_.sectors[sector].count(surface, ray.smoke);
-      }
+void ScanLabeler::add_packet(const LidarSimulator& lidar, std::span<const RayTruth> truth,
+                             bool deleted) {
+  for (const RayTruth& ray : truth) {
+    const double azimuth = lidar.azimuth_deg(ray.time_ns);
+    // The head turns one way only: a smaller azimuth than the last firing's is the wrap. The
+    // run's first scan is whole only when it starts at azimuth 0.
+    if (previous_azimuth_ < 0.0) first_scan_partial_ = azimuth > kWholeTurnStartDeg;
+    if (azimuth < previous_azimuth_) {
+      write(scans_ == 0 && first_scan_partial_);
+      scan_ = Scan{};
     }
+    previous_azimuth_ = azimuth;
+    if (scan_.rays == 0) scan_.first_ns = ray.time_ns;
+    scan_.last_ns = ray.time_ns;
+    ++scan_.rays;
+    scan_.deleted_rays += deleted;
+    scan_.returns += ray.outcome == RayOutcome::kReturned ||
+                     ray.outcome == RayOutcome::kSmokeReturn;
+    const bool surface = ray.distance_m > 0.0f;
+    scan_.moving_hits += surface && MovingObjects::is_moving_id(ray.primitive_id);
+    scan_.smoke.count(surface, ray.smoke);
+    const auto sector = std::min(kSectors - 1, static_cast<std::size_t>(azimuth / 45.0));
+    scan_.sectors[sector].count(surface, ray.smoke);
   }
 }
 

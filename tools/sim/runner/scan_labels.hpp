@@ -6,7 +6,8 @@
 //
 // A scan runs from azimuth 0 to 360 deg of each laser's own firing azimuth (the drivers' default
 // cut), first_ns and last_ns are its first and last firing on the true time base, partial marks
-// the run's first and last scan, which do not cover a whole turn. rays counts the records fired,
+// the run's last scan and its first unless the run starts at azimuth 0: they do not cover a
+// whole turn. rays counts the records fired,
 // deleted_rays those in packets the deletion window left out of the capture, returns the
 // records that carry a range (smoke returns included). surface_rays, smoke_lost, smoke_returns,
 // affected_fraction and degraded follow ScanSmokeCounts (scan_smoke_counts.hpp): degraded when
@@ -33,9 +34,8 @@ class ScanLabeler {
   // Writes the header line.
   explicit ScanLabeler(TextOutput& out);
 
-  // One packet's records, in record order, with its first firing's true time.
-  void add_packet(const LidarSimulator& lidar, core::TimeNs first_firing_ns,
-                  std::span<const RayTruth> truth, bool deleted);
+  // One packet's records, in firing order.
+  void add_packet(const LidarSimulator& lidar, std::span<const RayTruth> truth, bool deleted);
   // Writes the last scan, marked partial.
   void finish();
 
@@ -56,7 +56,11 @@ class ScanLabeler {
 
   void write(bool partial);
 
+  // A run starting within this of azimuth 0 covers its first turn whole.
+  static constexpr double kWholeTurnStartDeg = 1e-6;
+
   TextOutput& out_;
+  bool first_scan_partial_ = true;
   Scan scan_;
   double previous_azimuth_ = -1.0;
   std::uint64_t scans_ = 0;

@@ -6,11 +6,13 @@
 namespace lrodom::sim {
 namespace {
 
-// Appends the points after `from` up to and including `to`, at most `spacing` apart. `from` is a
-// copy: callers pass out.back(), which push_back may move.
+// Appends the points after `from` up to and including `to`, at most `spacing` apart; nothing
+// when `to` is `from` (two corners' arcs meeting halfway along a short segment), since a
+// repeated point is no path. `from` is a copy: callers pass out.back(), which push_back may move.
 void add_line(std::vector<Eigen::Vector2d>& out, const Eigen::Vector2d from,
               const Eigen::Vector2d& to, double spacing) {
   const double length = (to - from).norm();
+  if (length < 1e-6) return;
   const int steps = std::max(1, static_cast<int>(std::ceil(length / spacing)));
   for (int i = 1; i <= steps; ++i) out.push_back(from + (to - from) * (double(i) / steps));
 }

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <set>
 #include <stdexcept>
@@ -9,6 +10,8 @@
 #include <vector>
 
 #include "tools/sim/scenario/sensor_seeds.hpp"
+#include "tools/sim/wire/can_bus_clock.hpp"
+#include "tools/sim/wire/xsens_encoder.hpp"
 
 namespace lrodom::sim {
 namespace {
@@ -58,15 +61,22 @@ void read_lidar(YamlMap l, Scenario& s) {
   sim.range_noise = l.boolean("range_noise", true);
   sim.range_noise_sigma_m = l.number("range_noise_sigma_m", 0.03, between(0.0, 1.0, "m"));
   sim.max_range_m =
-      static_cast<float>(l.number("max_range_m", 100.0, Range{0.0, 200.0, true, false, "m"}));
+      static_cast<float>(l.number("max_range_m", 100.0,
+                                  Range{0.0, 131.0, true, false, "m (the 2 mm field's span)"}));
   sim.returns.dropouts = l.boolean("dropouts", true);
   sim.returns.dropout_scale = l.number("dropout_scale", 0.02, Range{0.0, 1.0, true, false});
   sim.returns.incidence_falloff = l.number("incidence_falloff", 0.3, between(0.0, 1.0));
-  sim.clock = read_clock(l.map("clock"), 1.7, 12.0, s.start_ns);
+  YamlMap clock = l.map("clock");
+  sim.clock = read_clock(clock, 1.7, 12.0, s.start_ns);
   lidar.latency_ns = to_ns(l.number("latency_us", 150.0, between(0.0, 1e6, "us")), 1e3);
   lidar.jitter_ns = to_ns(l.number("jitter_us", 40.0, between(0.0, 1e6, "us")), 1e3);
   lidar.position_packets = l.boolean("position_packets", true);
   lidar.gps = l.boolean("gps", false);
+  // A VLP-16 fed PPS and GPRMC sets its clock to UTC: a locked sensor has neither offset nor drift.
+  if (lidar.gps && (sim.clock.offset_ns != 0 || sim.clock.drift_ppm != 0.0)) {
+    clock.fail(clock.path(), "offset_ms and drift_ppm must be 0 with gps: true (PPS disciplines "
+                             "the sensor's clock)");
+  }
   lidar.reference_latitude_deg =
       l.number("reference_latitude_deg", 0.0, between(-90.0, 90.0, "deg"));
   lidar.reference_longitude_deg =
@@ -124,8 +134,15 @@ void read_radar(YamlMap r, Scenario& s) {
 void read_imu(YamlMap m, Scenario& s) {
   ImuConfig& c = s.imu.config;
   c.seed = derive_seed(s.seed, SeedStream::kImu);
-  // Any rate the MTi-630 can output; the vehicle's units run at 200 or 400 Hz.
+  // The vehicle's units run at 200 or 400 Hz. The period must be whole ticks of the MTi's 100 us
+  // sample-time counter, as the sensor's own output rates are.
   c.rate_hz = m.number("rate_hz", 200.0, Range{0.0, 2000.0, true, false, "Hz"});
+  const double ticks = 1e4 / c.rate_hz;
+  if (std::abs(ticks - std::round(ticks)) > 1e-9) {
+    m.fail(m.path_of("rate_hz"), m.text("rate_hz", "") +
+                                     " is not allowed (10 kHz divided by a whole number of "
+                                     "100 us ticks: 2000, 1000, 500, 400, 250, 200, 100 ...)");
+  }
   c.noise = m.boolean("noise", true);
   c.gravity = m.number("gravity_mps2", kStandardGravity, between(9.7, 9.9, "m/s^2"));
   // Datasheet units; the bias walk is the in-run stability reached after 100 s (imu_model.hpp).
@@ -170,6 +187,32 @@ void read_imu(YamlMap m, Scenario& s) {
   m.finish();
 }
 
+// The radar's full list and the IMU's groups, at their worst-case frame lengths, must fit the bus:
+// otherwise the nodes' queues would grow for the whole run and latency with them.
+void check_bus_load(YamlMap& sensors, const Scenario& s) {
+  const RadarConfig& r = s.radar.config;
+  const double radar_bits = static_cast<double>(3 + 2 * r.max_targets) *
+                            worst_case_frame_bits(8) * r.cycle_rate_hz;
+  unsigned group_bits = 0;
+  const drivers::can::CanFrame group[] = {
+      encode_xsens_sample_time(0),           encode_xsens_group_counter(0),
+      encode_xsens_status_word(0),           encode_xsens_quaternion({1, 0, 0, 0}),
+      encode_xsens_rate_of_turn({0, 0, 0}), encode_xsens_acceleration({0, 0, 0})};
+  for (const drivers::can::CanFrame& f : group) {
+    group_bits += worst_case_frame_bits(f.len);
+  }
+  const double imu_bits = group_bits * s.imu.config.rate_hz;
+  const double load = (radar_bits + imu_bits) / s.can_bit_rate_bps;
+  if (load >= 1.0) {
+    char why[200];
+    std::snprintf(why, sizeof why,
+                  "the radar (%.0f bit/s) and the IMU (%.0f bit/s) need %.0f %% of the bus at "
+                  "worst: lower sensors.radar.max_targets or sensors.imu.rate_hz",
+                  radar_bits, imu_bits, 100.0 * load);
+    sensors.fail(sensors.path(), why);
+  }
+}
+
 void read_can(YamlMap c, Scenario& s) {
   s.can_interface = c.text("interface", "can0");
   // Linux interface names hold at most 15 characters (IFNAMSIZ - 1).
@@ -198,6 +241,7 @@ void read_sensors(YamlMap sensors, Scenario& s) {
     // validate() names its fields "radar.<field>"; the scenario's path adds the section.
     radar.fail(sensors.path(), e.what());
   }
+  check_bus_load(sensors, s);
 }
 
 }  // namespace lrodom::sim

@@ -1,14 +1,11 @@
 #include "tools/sim/scene/moving_objects_snapshot.hpp"
 
+#include <cmath>
+
 namespace lrodom::sim {
-namespace {
-
-// Rays are cast within this long of the update; the bounding sphere covers the travel.
-constexpr double kMaxSpanS = 0.01;
-
-}  // namespace
 
 void MovingObjectsSnapshot::update(const MovingObjects& objects, TimeNs t) {
+  objects_ = &objects;
   time_ = t;
   const auto list = objects.objects();
   entries_.resize(list.size());
@@ -24,7 +21,10 @@ void MovingObjectsSnapshot::update(const MovingObjects& objects, TimeNs t) {
 
 std::optional<MovingHit> MovingObjectsSnapshot::cast(const Ray& ray, float max_range,
                                                      TimeNs t) const noexcept {
-  const auto dt = static_cast<float>(core::to_seconds(t - time_));
+  const double span = core::to_seconds(t - time_);
+  if (objects_ == nullptr) return std::nullopt;
+  if (std::abs(span) > kMaxSpanS) return objects_->cast(ray, max_range, t);
+  const auto dt = static_cast<float>(span);
   std::optional<MovingHit> nearest;
   float limit = max_range;
   for (std::size_t i = 0; i < entries_.size(); ++i) {

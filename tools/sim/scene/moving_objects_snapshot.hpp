@@ -19,11 +19,15 @@ namespace lrodom::sim {
 
 class MovingObjectsSnapshot {
  public:
+  // The bounding spheres cover the objects' travel over this long either side of the update.
+  static constexpr double kMaxSpanS = 0.01;
+
   // Evaluates every object at time t. Allocates only when the object count grows.
   void update(const MovingObjects& objects, TimeNs t);
 
-  // As MovingObjects::cast for a ray at time t near the update's instant: the nearest box within
-  // max_range, the lowest id winning ties, with the velocity of the point hit.
+  // As MovingObjects::cast for a ray at time t: the nearest box within max_range, the lowest id
+  // winning ties, with the velocity of the point hit. Rays within kMaxSpanS of the update use
+  // the first-order boxes; a ray further away falls back to MovingObjects::cast, exact and slow.
   std::optional<MovingHit> cast(const Ray& ray, float max_range, TimeNs t) const noexcept;
 
  private:
@@ -33,6 +37,7 @@ class MovingObjectsSnapshot {
     float radius;  // of the sphere around the box, plus the travel of one update's span
     const Material* material;
   };
+  const MovingObjects* objects_ = nullptr;
   std::vector<Entry> entries_;
   TimeNs time_ = 0;
 };

@@ -109,15 +109,4 @@ core::TimeNs CanBusClock::schedule(core::TimeNs ready, const can::CanFrame& fram
   return start + bits_duration(bits - kCanIntermissionBits);
 }
 
-void CanBusClock::schedule_batch(core::TimeNs ready, std::span<can::CanFrame> frames) noexcept {
-  for (std::size_t i = 1; i < frames.size(); ++i) {
-    const can::CanFrame moving = frames[i];
-    const std::uint64_t key = can_arbitration_key(moving);
-    std::size_t j = i;
-    for (; j > 0 && can_arbitration_key(frames[j - 1]) > key; --j) frames[j] = frames[j - 1];
-    frames[j] = moving;
-  }
-  for (can::CanFrame& frame : frames) frame.time_ns = schedule(ready, frame);
-}
-
 }  // namespace lrodom::sim

@@ -23,6 +23,14 @@ inline constexpr std::uint32_t kDefaultCanBitRate = 1'000'000;
 inline constexpr unsigned kCanFrameTailBits = 1 + 2 + 7;
 inline constexpr unsigned kCanIntermissionBits = 3;
 
+// The most bits a classic standard-id data frame with `len` data bytes can take, stuff bits and
+// intermission included: 8 len + 47 unstuffed, plus at most (34 + 8 len - 1) / 4 stuff bits
+// (Davis, Burns, Bril, Lukkien, "Controller Area Network (CAN) schedulability analysis: refuted,
+// revisited and revised", Real-Time Systems 35, 2007, eq. 2). For sizing a bus's load.
+constexpr unsigned worst_case_frame_bits(unsigned len) noexcept {
+  return 8 * len + 47 + (34 + 8 * len - 1) / 4;
+}
+
 // The CRC-15 of the frame's unstuffed bits from SOF through the data.
 std::uint16_t can_crc15(const drivers::can::CanFrame& frame) noexcept;
 
@@ -42,13 +50,6 @@ class CanBusClock {
   // of the previous frame's intermission). Returns when its end of frame has passed, the time a
   // receiver (candump) stamps it with; the bus is busy 3 intermission bits longer.
   core::TimeNs schedule(core::TimeNs ready, const drivers::can::CanFrame& frame) noexcept;
-
-  // Sends frames that all became ready at `ready` on different nodes (or one node's priority
-  // queue): arbitration lets the lowest id go first, then the next lowest, and so on. Reorders
-  // `frames` into that order (equal ids keep their order) and sets each one's time_ns to its
-  // receive time as schedule() gives it. An insertion sort: no allocation, and a batch is a
-  // handful of frames.
-  void schedule_batch(core::TimeNs ready, std::span<drivers::can::CanFrame> frames) noexcept;
 
   // When the bus is next free.
   core::TimeNs bus_free() const noexcept { return bus_free_; }

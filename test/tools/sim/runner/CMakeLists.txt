@@ -6,8 +6,10 @@ add_executable(test_sim_runner
   test_paced_clock.cpp
   test_run_lidar.cpp
   test_run_can.cpp
-  test_run_outputs.cpp)
-target_link_libraries(test_sim_runner PRIVATE lrodom_sim_runner lrodom_drivers_capture
+  test_run_outputs.cpp
+  test_run_builtin.cpp)
+target_link_libraries(test_sim_runner PRIVATE lrodom_sim_runner lrodom_sim_scenario
+                      lrodom_drivers_capture
                       lrodom_drivers_velodyne lrodom_drivers_io yaml-cpp GTest::gtest_main)
 lrodom_target_warnings(test_sim_runner)
 gtest_discover_tests(test_sim_runner DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <vector>
 
 #include "tools/sim/runner/can_bus_arbiter.hpp"
@@ -86,6 +87,49 @@ TEST(CanBusArbiter, ANodeKeepsItsOwnOrderWhateverTheIds) {
   // At 500 kbit/s a bit is 2 us.
   EXPECT_EQ(rec.frames[0].time_ns,
             2 * kUs * (static_cast<core::TimeNs>(can_frame_bits(data_frame(0x300, 0))) - 3));
+}
+
+TEST(CanBusArbiter, FramesReadyTogetherGoOutInArbitrationOrder) {
+  // One frame per node, all ready at 10 us: the lowest arbitration key goes first each time the
+  // bus falls idle. An extended frame of base id 0x005 beats 0x032; a data frame beats a remote
+  // frame of its id.
+  Recorder rec;
+  CanBusArbiter bus(5, 1'000'000, rec.sink());
+  CanFrame remote = data_frame(0x401, 0);
+  remote.flags = drivers::can::kRemote;
+  remote.len = 1;
+  CanFrame extended = data_frame(0x005 << 18, 3);
+  extended.flags = drivers::can::kExtendedId;
+  const std::array<CanFrame, 5> frames{data_frame(0x400, 1), data_frame(0x032, 2), remote,
+                                       data_frame(0x401, 4), extended};
+  for (std::size_t i = 0; i < frames.size(); ++i) bus.queue(i, 10 * kUs, frames[i]);
+  bus.flush();
+  ASSERT_EQ(rec.frames.size(), 5u);
+  EXPECT_EQ(rec.frames[0].id, std::uint32_t{0x005 << 18});
+  EXPECT_EQ(rec.frames[1].id, 0x032u);
+  EXPECT_EQ(rec.frames[2].id, 0x400u);
+  EXPECT_EQ(rec.frames[3].id, 0x401u);
+  EXPECT_FALSE(rec.frames[3].remote());
+  EXPECT_TRUE(rec.frames[4].remote());
+  core::TimeNs start = 10 * kUs;
+  for (const CanFrame& f : rec.frames) {
+    const auto bits = static_cast<core::TimeNs>(can_frame_bits(f));
+    EXPECT_EQ(f.time_ns, start + (bits - 3) * kUs);
+    start += bits * kUs;
+  }
+}
+
+TEST(CanBusArbiter, EqualIdsOnTwoNodesGoToTheLowerNodeFirst) {
+  Recorder rec;
+  CanBusArbiter bus(3, 1'000'000, rec.sink());
+  bus.queue(2, 0, data_frame(0x10, 1));
+  bus.queue(1, 0, data_frame(0x10, 2));
+  bus.queue(0, 0, data_frame(0x08, 3));
+  bus.flush();
+  ASSERT_EQ(rec.frames.size(), 3u);
+  EXPECT_EQ(rec.frames[0].data[0], 3);
+  EXPECT_EQ(rec.frames[1].data[0], 2);
+  EXPECT_EQ(rec.frames[2].data[0], 1);
 }
 
 TEST(CanBusArbiter, RefusesABusWithoutNodes) {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -143,9 +144,10 @@ Capture* RunLidar::capture_ = nullptr;
 
 TEST_F(RunLidar, EveryDecodedPointLiesOnASurfaceOfTheWorld) {
   const Csv objects(run_->file("labels/objects.csv"));
-  // Surfaces within 1 cm: the 2 mm distance step, the float point coordinates and the 1 us
-  // timestamp resolution (1 um of travel) are all well inside it.
-  constexpr double kTol = 0.01;
+  // Surfaces within 5 mm: the 2 mm distance step (1 mm either way), the packets' 0.01 deg
+  // azimuth step (up to 2 mm off an oblique wall 25 m away), float coordinates and the 1 us
+  // timestamp resolution (1 um of travel).
+  constexpr double kTol = 0.005;
   std::size_t ground = 0, wall = 0, pole = 0, walker = 0, checked = 0;
   for (const DecodedPoint& p : capture_->points) {
     const core::TimeNs t = scenario_->lidar.sim.clock.to_true(p.sensor_ns);
@@ -160,8 +162,10 @@ TEST_F(RunLidar, EveryDecodedPointLiesOnASurfaceOfTheWorld) {
       ++walker;
     } else if (std::abs(w.z()) < kTol) {
       ++ground;
-    } else if (w.x() > kWallFaceX - kTol && w.x() < kWallFaceX + 1 + kTol &&
-               std::abs(w.y()) <= 15 + kTol && w.z() <= 4 + kTol) {
+    } else if (w.z() <= 4 + kTol &&
+               ((std::abs(w.x() - kWallFaceX) < kTol && std::abs(w.y()) <= 15 + kTol) ||
+                (std::abs(std::abs(w.y()) - 15) < kTol && w.x() > kWallFaceX - kTol &&
+                 w.x() < kWallFaceX + 1 + kTol))) {  // its front face or an end
       ++wall;
     } else if (std::abs(pole_distance) < kTol && w.z() <= 4 + kTol) {
       ++pole;
@@ -175,6 +179,33 @@ TEST_F(RunLidar, EveryDecodedPointLiesOnASurfaceOfTheWorld) {
   EXPECT_GT(wall, 10'000u);
   EXPECT_GT(pole, 50u);
   EXPECT_GT(walker, 200u);
+}
+
+TEST_F(RunLidar, ThePedestriansBoxesHoldExactlyThePointsThatHitIt) {
+  // With noise and drop-outs off, every beam whose surface is the pedestrian returns, outside
+  // smoke: per scan, the decoded points inside the labelled boxes must number moving_hits.
+  const Csv objects(run_->file("labels/objects.csv"));
+  const Csv scans(run_->file("labels/lidar_scans.csv"));
+  std::size_t compared = 0;
+  for (std::size_t i = 0; i < scans.size(); ++i) {
+    const core::TimeNs first = scans.integer(i, "first_ns");
+    const core::TimeNs last = scans.integer(i, "last_ns");
+    if (scans.integer(i, "deleted_rays") > 0 || last >= kSmokeBegin) continue;
+    long long inside = 0;
+    for (const DecodedPoint& p : capture_->points) {
+      const core::TimeNs t = scenario_->lidar.sim.clock.to_true(p.sensor_ns);
+      if (t < first || t > last) continue;
+      const Eigen::Vector3d w = world_from_lidar(*scenario_, t) * p.lidar;
+      // 3 mm: the points' own error; ground points at the walker's feet stay below 3 mm up.
+      inside += box_at(objects, t).contains(w, 0.003) && w.z() > 0.003;
+    }
+    // A beam may graze a box edge on the far side of the 3 mm margin: one point either way.
+    EXPECT_NEAR(static_cast<double>(inside), static_cast<double>(scans.integer(i, "moving_hits")),
+                1.0)
+        << "scan " << i;
+    ++compared;
+  }
+  EXPECT_GE(compared, 15u);
 }
 
 TEST_F(RunLidar, TheDeletedWindowIsMissingAndTheDriverCountsTheHole) {
@@ -229,12 +260,18 @@ TEST_F(RunLidar, PositionPacketsComeEverySensorSecondWithALockedFix) {
     const std::string nmea(p.nmea_sentence());
     EXPECT_EQ(nmea.rfind("$GPRMC,", 0), 0u) << nmea;
     EXPECT_NE(nmea.find(",A,48"), std::string::npos) << nmea;
+    // The fix's time is the packet's second: the run starts at 10:00:00 UTC.
+    const unsigned second = p.timestamp_us / 1'000'000;
+    char hhmmss[16];
+    std::snprintf(hhmmss, sizeof hhmmss, "10%02u%02u", second / 60, second % 60);
+    EXPECT_EQ(nmea.substr(7, 6), hhmmss) << nmea;
   }
 }
 
 TEST_F(RunLidar, ScanLabelsCountSmokeAndDeletion) {
   const Csv scans(run_->file("labels/lidar_scans.csv"));
-  // 3 s at 10 scans/s: 30 turns, split into 31 scans by the run's start and end mid-turn.
+  // 3 s at 10 scans/s: 30 turns, and a sliver of a 31st from the last packet, which fires up to
+  // 1.3 ms past the end.
   ASSERT_EQ(scans.size(), 31u);
   std::size_t degraded = 0, fully_deleted = 0;
   for (std::size_t i = 0; i < scans.size(); ++i) {
@@ -255,7 +292,8 @@ TEST_F(RunLidar, ScanLabelsCountSmokeAndDeletion) {
       EXPECT_EQ(scans.integer(i, "smoke_lost") + scans.integer(i, "smoke_returns"), 0) << i;
     }
     degraded += static_cast<std::size_t>(scans.integer(i, "degraded"));
-    EXPECT_EQ(scans.integer(i, "partial"), i == 0 || i + 1 == scans.size() ? 1 : 0);
+    // The run starts at azimuth 0, so its first scan is a whole turn; the last is cut short.
+    EXPECT_EQ(scans.integer(i, "partial"), i + 1 == scans.size() ? 1 : 0);
     if (first >= kDeletedBegin + kVlp16PacketNs && last < kDeletedEnd - kVlp16PacketNs) {
       EXPECT_EQ(scans.integer(i, "deleted_rays"), scans.integer(i, "rays"));
       ++fully_deleted;

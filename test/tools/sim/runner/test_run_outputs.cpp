@@ -4,7 +4,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
-#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -14,11 +13,6 @@ namespace lrodom::sim {
 namespace {
 
 using namespace test;  // NOLINT: this directory's fixture
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 const char* const kFiles[] = {"lidar.pcap",
                               "can.log",
@@ -54,14 +48,23 @@ TEST(RunOutputs, GroundTruthIsTheTrajectoryAt200Hz) {
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
     std::istringstream fields(line);
-    double t, x, y, z, qx, qy, qz, qw;
+    std::string t;
+    double x, y, z, qx, qy, qz, qw;
     ASSERT_TRUE(fields >> t >> x >> y >> z >> qx >> qy >> qz >> qw) << line;
+    // The time is printed to the nanosecond: seconds, a dot, 9 digits.
     const core::TimeNs expected_t = kStart + static_cast<core::TimeNs>(poses) * 5'000'000;
-    EXPECT_NEAR(t, core::to_seconds(expected_t), 1e-9 * 2e9);  // printed to the nanosecond
+    const std::size_t dot = t.find('.');
+    ASSERT_EQ(t.size() - dot, 10u) << t;
+    EXPECT_EQ(std::stoll(t.substr(0, dot)) * core::kNsPerSec + std::stoll(t.substr(dot + 1)),
+              expected_t);
     const BodyState b = s->trajectory.state(expected_t);
+    // Positions to the micrometre, the quaternion to 1e-9, as printed; the sign of a
+    // quaternion is free, so compare up to it.
     EXPECT_NEAR(x, b.position.x(), 1e-6);
+    EXPECT_NEAR(y, b.position.y(), 1e-6);
     EXPECT_NEAR(z, b.position.z(), 1e-6);
-    EXPECT_NEAR(std::abs(qw), std::abs(b.orientation.w()), 1e-8);
+    const Eigen::Quaterniond q(qw, qx, qy, qz);
+    EXPECT_NEAR(std::abs(q.dot(b.orientation)), 1.0, 1e-8);
     ++poses;
   }
   EXPECT_EQ(poses, 601u);  // 0 .. 3 s inclusive

@@ -76,6 +76,42 @@ TEST_F(ScenarioLoader, ImuIdInsideTheRadarRangeIsAnError) {
   EXPECT_THAT(load_error(path), HasSubstr("sensors.imu.ids.quaternion: 0x410 is not allowed"));
 }
 
+TEST_F(ScenarioLoader, SensorLimitsAreCheckedAtLoad) {
+  // The VLP-16's 16-bit field of 2 mm steps carries 131.07 m at most.
+  EXPECT_THAT(load_error(write("r.yaml", kMinimal + "sensors: {lidar: {max_range_m: 150}}\n")),
+              HasSubstr("sensors.lidar.max_range_m: 150 is not allowed"));
+  // 10 kHz / 300 Hz is not a whole number of 100 us ticks.
+  EXPECT_THAT(load_error(write("i.yaml", kMinimal + "sensors: {imu: {rate_hz: 300}}\n")),
+              HasSubstr("sensors.imu.rate_hz: 300 is not allowed (10 kHz divided by"));
+  EXPECT_EQ(load_error(write("ok.yaml", kMinimal + "sensors: {imu: {rate_hz: 400}}\n")), "");
+  // A locked GPS disciplines the LiDAR's clock, so a free-running offset contradicts it.
+  EXPECT_THAT(load_error(write("g.yaml", kMinimal + "sensors: {lidar: {gps: true}}\n")),
+              HasSubstr("sensors.lidar.clock: offset_ms and drift_ppm must be 0 with gps: true"));
+  EXPECT_EQ(load_error(write("g0.yaml", kMinimal +
+                                            "sensors: {lidar: {gps: true, clock: {offset_ms: 0, "
+                                            "drift_ppm: 0}}}\n")),
+            "");
+}
+
+TEST_F(ScenarioLoader, ABusTheSensorsOverloadIsAnError) {
+  // 128 targets at 20 Hz: 259 frames of at most 135 bits, 699.3 kbit/s; a 2 kHz IMU sends 6
+  // frames (4, 2, 4, 8, 6, 6 bytes: 95, 75, 95, 135, 115, 115 bits at worst) 2000 times a
+  // second, 1.26 Mbit/s. Together 196 % of 1 Mbit/s; at 400 Hz, 95 %, which fits.
+  const std::string path = write("b.yaml", kMinimal + "sensors: {imu: {rate_hz: 2000}}\n");
+  EXPECT_THAT(load_error(path), HasSubstr("the radar (699300 bit/s) and the IMU (1260000 bit/s) "
+                                          "need 196 % of the bus"));
+}
+
+TEST_F(ScenarioLoader, CornersCloseTogetherStillMakeAPath) {
+  // Two 90 degree corners 1 m apart with a 4 m radius: both arcs shrink to meet halfway along
+  // the short segment, where a point would repeat.
+  const auto s = load_scenario(write(
+      "c.yaml", "trajectory:\n  waypoints: [[0, 0], [30, 0], [30, 1], [0, 1.5]]\n"
+                "  corner_radius_m: 4\n"));
+  EXPECT_GT(s->trajectory.length_m(), 60.0);
+  EXPECT_LT(s->trajectory.length_m(), 61.5);
+}
+
 TEST_F(ScenarioLoader, ResolvedYamlLoadsToItself) {
   const auto first = load_scenario(write("s.yaml", kMinimal + "description: a test\n"));
   const auto second = load_scenario(write("resolved.yaml", first->resolved_yaml));

@@ -59,6 +59,27 @@ TEST(MovingObjectsSnapshot, AgreesWithTheExactCastOverALidarPacket) {
   EXPECT_GT(hits, 1000);
 }
 
+TEST(MovingObjectsSnapshot, RaysFarFromTheUpdateAreCastExactly) {
+  // 2 s after the update the car has gone 12 m round its circle: the first-order boxes would be
+  // far off, so the snapshot must cast the objects where they are then.
+  const MovingObjects objects = scene();
+  MovingObjectsSnapshot snapshot;
+  snapshot.update(objects, 0);
+  const TimeNs later = 2 * core::kNsPerSec;
+  int hits = 0;
+  for (int i = 0; i < 360; ++i) {
+    const float az = static_cast<float>(i) * 0.25f * static_cast<float>(M_PI) / 180.0f - 0.8f;
+    const Ray ray{{0.0f, 0.0f, 1.0f}, Eigen::Vector3f(std::cos(az), std::sin(az), 0.0f)};
+    const auto exact = objects.cast(ray, 100.0f, later);
+    const auto fast = snapshot.cast(ray, 100.0f, later);
+    ASSERT_EQ(exact.has_value(), fast.has_value()) << i;
+    if (!exact) continue;
+    ++hits;
+    EXPECT_EQ(fast->hit.distance, exact->hit.distance);
+  }
+  EXPECT_GT(hits, 10);
+}
+
 TEST(MovingObjectsSnapshot, EmptySceneHitsNothing) {
   MovingObjectsSnapshot snapshot;
   snapshot.update(MovingObjects(), 0);

@@ -97,37 +97,6 @@ TEST(CanBusClock, DefaultIsOneMegabitAndZeroIsRefused) {
   EXPECT_THROW(CanBusClock(0), std::invalid_argument);
 }
 
-TEST(CanBusClock, BatchGoesOutInArbitrationOrder) {
-  CanBusClock bus;
-  std::array<CanFrame, 5> frames{
-      frame(0x400, {1}), frame(0x032, {1, 2, 3, 4, 5, 6}), frame(0x401, {1}, drivers::can::kRemote),
-      frame(0x401, {2}),
-      frame(0x005 << 18, {3}, drivers::can::kExtendedId)};  // base id 0x005: beats 0x032
-  bus.schedule_batch(10'000, frames);
-  EXPECT_EQ(frames[0].id, std::uint32_t{0x005 << 18});
-  EXPECT_EQ(frames[1].id, 0x032u);
-  EXPECT_EQ(frames[2].id, 0x400u);
-  EXPECT_EQ(frames[3].id, 0x401u);
-  EXPECT_FALSE(frames[3].remote());  // a data frame wins over a remote frame of its id
-  EXPECT_TRUE(frames[4].remote());
-  core::TimeNs start = 10'000;
-  for (const CanFrame& f : frames) {
-    const core::TimeNs bits = can_frame_bits(f);
-    EXPECT_EQ(f.time_ns, start + (bits - 3) * 1'000);
-    start += bits * 1'000;
-  }
-  EXPECT_EQ(bus.bus_free(), start);
-}
-
-TEST(CanBusClock, EqualIdsKeepTheirOrder) {
-  CanBusClock bus;
-  std::array<CanFrame, 3> frames{frame(0x10, {1}), frame(0x10, {2}), frame(0x08, {3})};
-  bus.schedule_batch(0, frames);
-  EXPECT_EQ(frames[0].data[0], 3);
-  EXPECT_EQ(frames[1].data[0], 1);
-  EXPECT_EQ(frames[2].data[0], 2);
-}
-
 TEST(CanArbitration, StandardBeatsExtendedOfTheSameBaseId) {
   const CanFrame standard = frame(0x123, {});
   const CanFrame standard_remote = frame(0x123, {}, drivers::can::kRemote);
