@@ -6,7 +6,8 @@
 // Capture time = send time + latency + |N(0, jitter)|, the half-normal standing for interrupt
 // and scheduling delay; packets keep their send order, and each starts no earlier than the
 // previous one's end on the 100 Mbit/s link, as on the wire. Packets in a deletion window are
-// simulated (the labels still count their rays) but left out of the capture.
+// simulated (the labels still count their rays) but left out of the capture. The run holds the
+// packets whose first firing comes before its end, so the last one fires up to 1.3 ms past it.
 
 #include <cstdint>
 #include <string>

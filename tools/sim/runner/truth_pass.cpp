@@ -1,6 +1,8 @@
 #include "tools/sim/runner/truth_pass.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 
@@ -23,7 +25,7 @@ TruthPassSummary write_truth(const Scenario& scenario, const std::string& tum_pa
   TruthPassSummary summary;
   {
     std::ofstream tum(tum_path, std::ios::binary | std::ios::trunc);
-    if (!tum) throw std::runtime_error(tum_path + ": cannot create");
+    if (!tum) throw std::runtime_error(tum_path + ": " + std::strerror(errno));
     tum << "# lrodom-sim ground truth, body (IMU) frame in the world frame: t x y z qx qy qz qw\n";
     const core::TimeNs period = period_of(scenario.groundtruth_rate_hz);
     for (core::TimeNs t = scenario.start_ns; t <= scenario.end_ns; t += period) {
@@ -32,7 +34,7 @@ TruthPassSummary write_truth(const Scenario& scenario, const std::string& tum_pa
       ++summary.poses;
     }
     tum.flush();
-    if (!tum) throw std::runtime_error(tum_path + ": write failed");
+    if (!tum) throw std::runtime_error(tum_path + ": " + std::strerror(errno));
   }
 
   TextOutput objects(labels_dir + "/objects.csv");
