@@ -69,7 +69,9 @@ LidarPassSummary write_lidar_capture(const Scenario& scenario, const std::string
   std::optional<PcapWriter> pcap = PcapWriter::open(pcap_path, error);
   if (!pcap) throw std::runtime_error(error);
   TextOutput scan_file(labels_dir + "/lidar_scans.csv");
-  ScanLabeler labels(scan_file);
+  const Eigen::Isometry3d radar_from_lidar =
+      scenario.radar.config.radar_in_body.inverse() * setup.body_from_lidar;
+  ScanLabeler labels(scan_file, radar_from_lidar, scenario.radar.config.azimuth_half_fov_rad);
 
   LidarSimulator lidar(scenario.world, scenario.trajectory, setup.body_from_lidar, setup.sim,
                        LidarScene{&scenario.objects, &scenario.smoke});

@@ -2,7 +2,8 @@
 // The per-scan labels of a run, labels/lidar_scans.csv, one line per revolution of the head:
 //
 //   scan, first_ns, last_ns, partial, rays, deleted_rays, returns, surface_rays, smoke_lost,
-//   smoke_returns, affected_fraction, degraded, moving_hits, sector0 .. sector7
+//   smoke_returns, affected_fraction, degraded, moving_hits, sector0 .. sector7,
+//   radar_sector0 .. radar_sector7
 //
 // A scan runs from azimuth 0 to 360 deg of each laser's own firing azimuth (the drivers' default
 // cut), first_ns and last_ns are its first and last firing on the true time base, partial marks
@@ -15,7 +16,12 @@
 // moving_hits counts the rays whose surface is a moving object. sector i is the affected
 // fraction of the surface rays fired at sensor azimuth [45 i, 45 (i + 1)) deg (clockwise from
 // the LiDAR's x axis, as the packets count azimuth), for smoke that blinds part of the view.
+// radar_sector i is the same over the radar's field of view, as a per-sector selector splits it:
+// the surface rays whose true surface point, seen from the radar, lies at radar azimuth
+// [-h + 2 h i / 8, -h + 2 h (i + 1) / 8) for the half field of view h (radar azimuth counts
+// counter-clockwise, so sector 0 is the rightmost); surface points outside it are in none.
 
+#include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
 #include <span>
@@ -31,8 +37,10 @@ class ScanLabeler {
  public:
   static constexpr std::size_t kSectors = 8;
 
-  // Writes the header line.
-  explicit ScanLabeler(TextOutput& out);
+  // Writes the header line. `radar_from_lidar` maps LiDAR-frame points into the radar frame;
+  // `radar_half_fov_rad` is the radar's azimuth half field of view.
+  ScanLabeler(TextOutput& out, const Eigen::Isometry3d& radar_from_lidar,
+              double radar_half_fov_rad);
 
   // One packet's records, in firing order.
   void add_packet(const LidarSimulator& lidar, std::span<const RayTruth> truth, bool deleted);
@@ -52,6 +60,7 @@ class ScanLabeler {
     std::uint32_t moving_hits = 0;
     ScanSmokeCounts smoke;
     std::array<ScanSmokeCounts, kSectors> sectors{};
+    std::array<ScanSmokeCounts, kSectors> radar_sectors{};
   };
 
   void write(bool partial);
@@ -60,6 +69,8 @@ class ScanLabeler {
   static constexpr double kWholeTurnStartDeg = 1e-6;
 
   TextOutput& out_;
+  Eigen::Isometry3d radar_from_lidar_;
+  double radar_half_fov_rad_;
   bool first_scan_partial_ = true;
   Scan scan_;
   double previous_azimuth_ = -1.0;

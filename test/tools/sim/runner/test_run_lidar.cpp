@@ -285,6 +285,7 @@ TEST_F(RunLidar, ScanLabelsCountSmokeAndDeletion) {
       EXPECT_GT(scans.number(i, "affected_fraction"), 0.95) << i;
       for (int sector = 0; sector < 8; ++sector) {
         EXPECT_GT(scans.number(i, "sector" + std::to_string(sector)), 0.9) << i << " " << sector;
+        EXPECT_GT(scans.number(i, "radar_sector" + std::to_string(sector)), 0.9) << i;
       }
     }
     if (clear) {
