@@ -105,20 +105,22 @@ int main(int argc, char** argv) {
     if (!quiet) {
       std::printf("scenario %s, seed %llu, %.1f s simulated into %s\n", scenario->name.c_str(),
                   static_cast<unsigned long long>(scenario->seed), simulated_s, out_dir.c_str());
-      std::printf("lidar: %llu data packets (%llu deleted), %llu position packets, %llu scans, "
-                  "%llu degraded by smoke\n",
-                  static_cast<unsigned long long>(s.lidar.data_packets),
-                  static_cast<unsigned long long>(s.lidar.deleted_packets),
-                  static_cast<unsigned long long>(s.lidar.position_packets),
-                  static_cast<unsigned long long>(s.lidar.scans),
-                  static_cast<unsigned long long>(s.lidar.degraded_scans));
-      std::printf("can: %llu frames, %llu radar cycles (%llu targets), %llu imu samples, "
-                  "bus load %.1f %%, longest wait for the bus %.2f ms\n",
-                  static_cast<unsigned long long>(s.can.frames),
-                  static_cast<unsigned long long>(s.can.radar_cycles),
-                  static_cast<unsigned long long>(s.can.radar_targets),
-                  static_cast<unsigned long long>(s.can.imu_samples), 100.0 * s.can.bus_load,
-                  static_cast<double>(s.can.max_wait_ns) * 1e-6);
+      std::printf(
+          "lidar: %llu data packets (%llu deleted), %llu position packets, %llu scans, "
+          "%llu degraded by smoke\n",
+          static_cast<unsigned long long>(s.lidar.data_packets),
+          static_cast<unsigned long long>(s.lidar.deleted_packets),
+          static_cast<unsigned long long>(s.lidar.position_packets),
+          static_cast<unsigned long long>(s.lidar.scans),
+          static_cast<unsigned long long>(s.lidar.degraded_scans));
+      std::printf(
+          "can: %llu frames, %llu radar cycles (%llu targets), %llu imu samples, "
+          "bus load %.1f %%, longest wait for the bus %.2f ms\n",
+          static_cast<unsigned long long>(s.can.frames),
+          static_cast<unsigned long long>(s.can.radar_cycles),
+          static_cast<unsigned long long>(s.can.radar_targets),
+          static_cast<unsigned long long>(s.can.imu_samples), 100.0 * s.can.bus_load,
+          static_cast<double>(s.can.max_wait_ns) * 1e-6);
       std::printf("truth: %llu poses, %llu object lines\n",
                   static_cast<unsigned long long>(s.truth.poses),
                   static_cast<unsigned long long>(s.truth.object_lines));

@@ -21,9 +21,12 @@ enum Node : std::size_t { kImuNode, kRadarNode, kNodes };
 
 const char* kind_name(RadarTargetKind kind) noexcept {
   switch (kind) {
-    case RadarTargetKind::kSurface: return "surface";
-    case RadarTargetKind::kGhost: return "ghost";
-    case RadarTargetKind::kClutter: return "clutter";
+    case RadarTargetKind::kSurface:
+      return "surface";
+    case RadarTargetKind::kGhost:
+      return "ghost";
+    case RadarTargetKind::kClutter:
+      return "clutter";
   }
   return "?";
 }
@@ -57,9 +60,9 @@ class RadarLabels {
     }
     summary.radar_ghosts += ghosts;
     summary.radar_clutter += clutter;
-    cycles_.print("%u,%lld,%zu,%zu,%zu,%zu,%zu,%.5f,%.5f,%.5f\n", cycle,
-                  static_cast<long long>(t), truth.size(), surface, moving, ghosts, clutter,
-                  radar_velocity.x(), radar_velocity.y(), radar_velocity.z());
+    cycles_.print("%u,%lld,%zu,%zu,%zu,%zu,%zu,%.5f,%.5f,%.5f\n", cycle, static_cast<long long>(t),
+                  truth.size(), surface, moving, ghosts, clutter, radar_velocity.x(),
+                  radar_velocity.y(), radar_velocity.z());
   }
 
   void close() {
@@ -81,9 +84,8 @@ CanPassSummary write_can_log(const Scenario& scenario, const std::string& can_lo
       CandumpWriter::open(can_log_path, error, scenario.can_interface);
   if (!log) throw std::runtime_error(error);
   bool write_ok = true;
-  CanBusArbiter bus(kNodes, scenario.can_bit_rate_bps, [&](const drivers::can::CanFrame& f) {
-    write_ok = write_ok && log->write(f);
-  });
+  CanBusArbiter bus(kNodes, scenario.can_bit_rate_bps,
+                    [&](const drivers::can::CanFrame& f) { write_ok = write_ok && log->write(f); });
   RadarLabels labels(labels_dir);
 
   const ImuSetup& imu_setup = scenario.imu;

@@ -27,8 +27,8 @@ struct CanPassSummary {
   std::uint64_t radar_targets = 0;
   std::uint64_t radar_ghosts = 0;   // of the targets
   std::uint64_t radar_clutter = 0;  // of the targets
-  double bus_load = 0.0;         // share of the run's bus time spent on frames
-  core::TimeNs max_wait_ns = 0;  // longest a frame waited for the bus
+  double bus_load = 0.0;            // share of the run's bus time spent on frames
+  core::TimeNs max_wait_ns = 0;     // longest a frame waited for the bus
 };
 
 // Throws std::runtime_error when a file cannot be written.

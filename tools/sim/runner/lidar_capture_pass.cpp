@@ -125,8 +125,8 @@ LidarPassSummary write_lidar_capture(const Scenario& scenario, const std::string
       ++summary.deleted_packets;
       continue;
     }
-    if (!pcap->write_udp(capture.capture(send, packet.size()), setup.source,
-                         setup.data_destination, setup.mac, packet)) {
+    if (!pcap->write_udp(capture.capture(send, packet.size()), setup.source, setup.data_destination,
+                         setup.mac, packet)) {
       fail();
     }
     ++summary.data_packets;

@@ -35,8 +35,8 @@ void ScanLabeler::add_packet(const LidarSimulator& lidar, std::span<const RayTru
     scan_.last_ns = ray.time_ns;
     ++scan_.rays;
     scan_.deleted_rays += deleted;
-    scan_.returns += ray.outcome == RayOutcome::kReturned ||
-                     ray.outcome == RayOutcome::kSmokeReturn;
+    scan_.returns +=
+        ray.outcome == RayOutcome::kReturned || ray.outcome == RayOutcome::kSmokeReturn;
     const bool surface = ray.distance_m > 0.0f;
     scan_.moving_hits += surface && MovingObjects::is_moving_id(ray.primitive_id);
     scan_.smoke.count(surface, ray.smoke);
@@ -64,10 +64,9 @@ void ScanLabeler::write(bool partial) {
   const bool degraded = scan_.smoke.degraded();
   out_.print("%llu,%lld,%lld,%d,%u,%u,%u,%u,%u,%u,%.4f,%d,%u",
              static_cast<unsigned long long>(scans_), static_cast<long long>(scan_.first_ns),
-             static_cast<long long>(scan_.last_ns), partial ? 1 : 0, scan_.rays,
-             scan_.deleted_rays, scan_.returns, scan_.smoke.surface_rays, scan_.smoke.lost,
-             scan_.smoke.early_returns, scan_.smoke.affected_fraction(), degraded ? 1 : 0,
-             scan_.moving_hits);
+             static_cast<long long>(scan_.last_ns), partial ? 1 : 0, scan_.rays, scan_.deleted_rays,
+             scan_.returns, scan_.smoke.surface_rays, scan_.smoke.lost, scan_.smoke.early_returns,
+             scan_.smoke.affected_fraction(), degraded ? 1 : 0, scan_.moving_hits);
   for (const ScanSmokeCounts& s : scan_.sectors) out_.print(",%.4f", s.affected_fraction());
   for (const ScanSmokeCounts& s : scan_.radar_sectors) out_.print(",%.4f", s.affected_fraction());
   out_.print("\n");

@@ -58,10 +58,11 @@ void write_sensor_config(const Scenario& scenario, const std::string& path) {
   out.print("    interface: %s\n", scenario.can_interface.c_str());
   out.print("    rate_hz: %.1f\n", imu.config.rate_hz);
   out.print("    sends_sample_time: true\n");
-  out.print("    ids: {sample_time: 0x%03X, group_counter: 0x%03X, status_word: 0x%03X, "
-            "quaternion: 0x%03X, rate_of_turn: 0x%03X, acceleration: 0x%03X}\n",
-            imu.sample_time_id, imu.group_counter_id, imu.status_word_id, imu.quaternion_id,
-            imu.rate_of_turn_id, imu.acceleration_id);
+  out.print(
+      "    ids: {sample_time: 0x%03X, group_counter: 0x%03X, status_word: 0x%03X, "
+      "quaternion: 0x%03X, rate_of_turn: 0x%03X, acceleration: 0x%03X}\n",
+      imu.sample_time_id, imu.group_counter_id, imu.status_word_id, imu.quaternion_id,
+      imu.rate_of_turn_id, imu.acceleration_id);
   out.print("    # sample instant to its group being queued on the bus\n");
   out.print("    latency_ms: %.3f\n", static_cast<double>(imu.frame_ready_delay_ns) * 1e-6);
   print_extrinsic(out, Eigen::Isometry3d::Identity());

@@ -49,11 +49,10 @@ TruthPassSummary write_truth(const Scenario& scenario, const std::string& tum_pa
       const ObjectState s = *scenario.objects.box_at(id, t);
       const OrientedBox& b = s.box;
       objects.print("%lld,%u,%s,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f,%.6f,%.4f,%.4f,%.4f,%.5f\n",
-                    static_cast<long long>(t), id,
-                    kind_name(scenario.objects.objects()[i].kind()), b.center.x(), b.center.y(),
-                    b.center.z(), 2.0 * b.half_size.x(), 2.0 * b.half_size.y(),
-                    2.0 * b.half_size.z(), s.yaw, s.velocity.x(), s.velocity.y(), s.velocity.z(),
-                    s.yaw_rate);
+                    static_cast<long long>(t), id, kind_name(scenario.objects.objects()[i].kind()),
+                    b.center.x(), b.center.y(), b.center.z(), 2.0 * b.half_size.x(),
+                    2.0 * b.half_size.y(), 2.0 * b.half_size.z(), s.yaw, s.velocity.x(),
+                    s.velocity.y(), s.velocity.z(), s.yaw_rate);
       ++summary.object_lines;
     }
   }

@@ -58,7 +58,7 @@ struct RadarSetup {
 };
 
 struct ImuSetup {
-  ImuConfig config;  // config.seed is set by the loader
+  ImuConfig config;   // config.seed is set by the loader
   SensorClock clock;  // paces the samples and gives the sample-time field
   // Ids of the MTi's output frames (its defaults).
   std::uint32_t sample_time_id = 0x005;

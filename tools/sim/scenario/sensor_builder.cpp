@@ -60,9 +60,8 @@ void read_lidar(YamlMap l, Scenario& s) {
       l.number("azimuth_at_start_deg", 0.0, Range{0.0, 360.0, false, true, "deg"});
   sim.range_noise = l.boolean("range_noise", true);
   sim.range_noise_sigma_m = l.number("range_noise_sigma_m", 0.03, between(0.0, 1.0, "m"));
-  sim.max_range_m =
-      static_cast<float>(l.number("max_range_m", 100.0,
-                                  Range{0.0, 131.0, true, false, "m (the 2 mm field's span)"}));
+  sim.max_range_m = static_cast<float>(
+      l.number("max_range_m", 100.0, Range{0.0, 131.0, true, false, "m (the 2 mm field's span)"}));
   sim.returns.dropouts = l.boolean("dropouts", true);
   sim.returns.dropout_scale = l.number("dropout_scale", 0.02, Range{0.0, 1.0, true, false});
   sim.returns.incidence_falloff = l.number("incidence_falloff", 0.3, between(0.0, 1.0));
@@ -74,8 +73,9 @@ void read_lidar(YamlMap l, Scenario& s) {
   lidar.gps = l.boolean("gps", false);
   // A VLP-16 fed PPS and GPRMC sets its clock to UTC: a locked sensor has neither offset nor drift.
   if (lidar.gps && (sim.clock.offset_ns != 0 || sim.clock.drift_ppm != 0.0)) {
-    clock.fail(clock.path(), "offset_ms and drift_ppm must be 0 with gps: true (PPS disciplines "
-                             "the sensor's clock)");
+    clock.fail(clock.path(),
+               "offset_ms and drift_ppm must be 0 with gps: true (PPS disciplines "
+               "the sensor's clock)");
   }
   lidar.reference_latitude_deg =
       l.number("reference_latitude_deg", 0.0, between(-90.0, 90.0, "deg"));
@@ -191,12 +191,12 @@ void read_imu(YamlMap m, Scenario& s) {
 // otherwise the nodes' queues would grow for the whole run and latency with them.
 void check_bus_load(YamlMap& sensors, const Scenario& s) {
   const RadarConfig& r = s.radar.config;
-  const double radar_bits = static_cast<double>(3 + 2 * r.max_targets) *
-                            worst_case_frame_bits(8) * r.cycle_rate_hz;
+  const double radar_bits =
+      static_cast<double>(3 + 2 * r.max_targets) * worst_case_frame_bits(8) * r.cycle_rate_hz;
   unsigned group_bits = 0;
   const drivers::can::CanFrame group[] = {
-      encode_xsens_sample_time(0),           encode_xsens_group_counter(0),
-      encode_xsens_status_word(0),           encode_xsens_quaternion({1, 0, 0, 0}),
+      encode_xsens_sample_time(0),          encode_xsens_group_counter(0),
+      encode_xsens_status_word(0),          encode_xsens_quaternion({1, 0, 0, 0}),
       encode_xsens_rate_of_turn({0, 0, 0}), encode_xsens_acceleration({0, 0, 0})};
   for (const drivers::can::CanFrame& f : group) {
     group_bits += worst_case_frame_bits(f.len);

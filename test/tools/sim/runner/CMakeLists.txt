@@ -9,7 +9,7 @@ add_executable(test_sim_runner
   test_run_outputs.cpp
   test_run_builtin.cpp
   test_scan_labels.cpp)
-target_link_libraries(test_sim_runner PRIVATE lrodom_sim_runner lrodom_sim_scenario
+target_link_libraries(test_sim_runner PRIVATE lrodom_sim_runner lrodom_sim_scenario lrodom_sim_labels
                       lrodom_drivers_capture
                       lrodom_drivers_velodyne lrodom_drivers_io yaml-cpp GTest::gtest_main)
 lrodom_target_warnings(test_sim_runner)

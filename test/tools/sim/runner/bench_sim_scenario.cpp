@@ -81,19 +81,21 @@ int main(int argc, char** argv) {
     std::sort(walls.begin(), walls.end());
     const double median = walls[walls.size() / 2];
     const double rays = static_cast<double>(full.summary.lidar.rays);
-    std::printf("median: %.2f s wall for %.1f s simulated = %.2f s per simulated minute; "
-                "%.1f M LiDAR rays, %.2f M rays/s\n",
-                median, full.simulated_s, median * 60.0 / full.simulated_s, rays / 1e6,
-                rays / median / 1e6);
+    std::printf(
+        "median: %.2f s wall for %.1f s simulated = %.2f s per simulated minute; "
+        "%.1f M LiDAR rays, %.2f M rays/s\n",
+        median, full.simulated_s, median * 60.0 / full.simulated_s, rays / 1e6,
+        rays / median / 1e6);
     const lrodom::sim::RunSummary& s = full.summary;
     const auto targets = static_cast<double>(s.can.radar_targets);
-    std::printf("labels: %llu scans, %llu degraded by smoke; radar %.1f %% ghosts, %.1f %% "
-                "clutter; bus load %.1f %%, longest wait for the bus %.1f ms\n",
-                static_cast<unsigned long long>(s.lidar.scans),
-                static_cast<unsigned long long>(s.lidar.degraded_scans),
-                100.0 * static_cast<double>(s.can.radar_ghosts) / targets,
-                100.0 * static_cast<double>(s.can.radar_clutter) / targets, 100.0 * s.can.bus_load,
-                static_cast<double>(s.can.max_wait_ns) * 1e-6);
+    std::printf(
+        "labels: %llu scans, %llu degraded by smoke; radar %.1f %% ghosts, %.1f %% "
+        "clutter; bus load %.1f %%, longest wait for the bus %.1f ms\n",
+        static_cast<unsigned long long>(s.lidar.scans),
+        static_cast<unsigned long long>(s.lidar.degraded_scans),
+        100.0 * static_cast<double>(s.can.radar_ghosts) / targets,
+        100.0 * static_cast<double>(s.can.radar_clutter) / targets, 100.0 * s.can.bus_load,
+        static_cast<double>(s.can.max_wait_ns) * 1e-6);
     std::printf("peak RSS: %.1f MiB after %.0f s, %.1f MiB after the whole %.0f s (ratio %.2f)\n",
                 rss_short, brief.simulated_s, peak_rss_mib(), full.simulated_s,
                 peak_rss_mib() / rss_short);

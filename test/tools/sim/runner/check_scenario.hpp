@@ -17,12 +17,12 @@
 #include <fstream>
 #include <iterator>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "core/common/time.hpp"
+#include "tools/sim/labels/csv_table.hpp"
 #include "tools/sim/runner/scenario_runner.hpp"
 #include "tools/sim/scenario/scenario.hpp"
 
@@ -133,44 +133,7 @@ inline std::string slurp(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// A CSV file with a header line, as columns by name.
-class Csv {
- public:
-  explicit Csv(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error(path + ": cannot open");
-    std::string line;
-    std::getline(in, line);
-    header_ = split(line);
-    while (std::getline(in, line)) rows_.push_back(split(line));
-  }
-  std::size_t size() const { return rows_.size(); }
-  std::size_t column(const std::string& name) const {
-    for (std::size_t i = 0; i < header_.size(); ++i) {
-      if (header_[i] == name) return i;
-    }
-    throw std::runtime_error("no column " + name);
-  }
-  const std::string& at(std::size_t row, const std::string& name) const {
-    return rows_.at(row).at(column(name));
-  }
-  double number(std::size_t row, const std::string& name) const {
-    return std::stod(at(row, name));
-  }
-  long long integer(std::size_t row, const std::string& name) const {
-    return std::stoll(at(row, name));
-  }
-
- private:
-  static std::vector<std::string> split(const std::string& line) {
-    std::vector<std::string> out;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) out.push_back(cell);
-    return out;
-  }
-  std::vector<std::string> header_;
-  std::vector<std::vector<std::string>> rows_;
-};
+// The label files, as columns by name.
+using Csv = CsvTable;
 
 }  // namespace lrodom::sim::test

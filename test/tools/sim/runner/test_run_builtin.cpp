@@ -27,9 +27,9 @@ TEST(RunBuiltin, ScenarioYamlRepeatsTheRunByteForByte) {
   const auto again = load_scenario(copy);
   std::filesystem::remove(copy);
   const RunDir b(*again);
-  for (const char* f : {"lidar.pcap", "can.log", "groundtruth.tum", "labels/lidar_scans.csv",
-                        "labels/radar_targets.csv", "labels/objects.csv", "lrodomd.yaml",
-                        "scenario.yaml"}) {
+  for (const char* f :
+       {"lidar.pcap", "can.log", "groundtruth.tum", "labels/lidar_scans.csv",
+        "labels/radar_targets.csv", "labels/objects.csv", "lrodomd.yaml", "scenario.yaml"}) {
     const std::string bytes = slurp(a.file(f));
     EXPECT_FALSE(bytes.empty()) << f;
     EXPECT_EQ(bytes, slurp(b.file(f))) << f;

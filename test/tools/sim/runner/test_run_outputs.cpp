@@ -82,10 +82,10 @@ TEST(RunOutputs, SensorConfigMatchesTheScenario) {
   EXPECT_EQ(sensors["radar"]["interface"].as<std::string>(), "can0");
   EXPECT_DOUBLE_EQ(sensors["radar"]["extrinsic"]["translation"][0].as<double>(), 0.9);
   // Pitched by -2 deg about y: w = cos(1 deg), y = -sin(1 deg).
-  EXPECT_NEAR(sensors["radar"]["extrinsic"]["rotation_wxyz"][0].as<double>(),
-              std::cos(kDegToRad), 1e-9);
-  EXPECT_NEAR(sensors["radar"]["extrinsic"]["rotation_wxyz"][2].as<double>(),
-              -std::sin(kDegToRad), 1e-9);
+  EXPECT_NEAR(sensors["radar"]["extrinsic"]["rotation_wxyz"][0].as<double>(), std::cos(kDegToRad),
+              1e-9);
+  EXPECT_NEAR(sensors["radar"]["extrinsic"]["rotation_wxyz"][2].as<double>(), -std::sin(kDegToRad),
+              1e-9);
   EXPECT_EQ(sensors["imu"]["ids"]["acceleration"].as<int>(), 0x034);
   EXPECT_DOUBLE_EQ(sensors["imu"]["rate_hz"].as<double>(), 200.0);
   EXPECT_EQ(slurp(run.file("scenario.yaml")), s->resolved_yaml);

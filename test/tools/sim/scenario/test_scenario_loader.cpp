@@ -87,10 +87,10 @@ TEST_F(ScenarioLoader, SensorLimitsAreCheckedAtLoad) {
   // A locked GPS disciplines the LiDAR's clock, so a free-running offset contradicts it.
   EXPECT_THAT(load_error(write("g.yaml", kMinimal + "sensors: {lidar: {gps: true}}\n")),
               HasSubstr("sensors.lidar.clock: offset_ms and drift_ppm must be 0 with gps: true"));
-  EXPECT_EQ(load_error(write("g0.yaml", kMinimal +
-                                            "sensors: {lidar: {gps: true, clock: {offset_ms: 0, "
-                                            "drift_ppm: 0}}}\n")),
-            "");
+  EXPECT_EQ(
+      load_error(write("g0.yaml", kMinimal + "sensors: {lidar: {gps: true, clock: {offset_ms: 0, "
+                                             "drift_ppm: 0}}}\n")),
+      "");
 }
 
 TEST_F(ScenarioLoader, ABusTheSensorsOverloadIsAnError) {
@@ -105,9 +105,10 @@ TEST_F(ScenarioLoader, ABusTheSensorsOverloadIsAnError) {
 TEST_F(ScenarioLoader, CornersCloseTogetherStillMakeAPath) {
   // Two 90 degree corners 1 m apart with a 4 m radius: both arcs shrink to meet halfway along
   // the short segment, where a point would repeat.
-  const auto s = load_scenario(write(
-      "c.yaml", "trajectory:\n  waypoints: [[0, 0], [30, 0], [30, 1], [0, 1.5]]\n"
-                "  corner_radius_m: 4\n"));
+  const auto s =
+      load_scenario(write("c.yaml",
+                          "trajectory:\n  waypoints: [[0, 0], [30, 0], [30, 1], [0, 1.5]]\n"
+                          "  corner_radius_m: 4\n"));
   EXPECT_GT(s->trajectory.length_m(), 60.0);
   EXPECT_LT(s->trajectory.length_m(), 61.5);
 }

@@ -42,9 +42,9 @@ TEST(MovingObjectsSnapshot, AgreesWithTheExactCastOverALidarPacket) {
     for (int r = 0; r < 200; ++r) {
       const TimeNs t = t0 + (r * 1'327'104LL) / 200;  // firings inside the packet
       const float az = azimuth(rng), el = elevation(rng);
-      const Ray ray{{0.0f, 0.0f, 1.0f},
-                    Eigen::Vector3f(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
-                                    std::sin(el))};
+      const Ray ray{
+          {0.0f, 0.0f, 1.0f},
+          Eigen::Vector3f(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el))};
       const auto exact = objects.cast(ray, 100.0f, t);
       const auto fast = snapshot.cast(ray, 100.0f, t);
       ASSERT_EQ(exact.has_value(), fast.has_value()) << packet << " " << r;
