@@ -2,6 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_subdirectory(core/common)
+add_subdirectory(core/radar)
+add_subdirectory(core/fusion)
 add_subdirectory(drivers/capture)
 add_subdirectory(drivers/candump)
 add_subdirectory(drivers/velodyne)

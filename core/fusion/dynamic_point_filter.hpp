@@ -1,0 +1,55 @@
+#pragma once
+// Dynamic-point removal (the paper's Algorithm 1, lines on R_thres / d_th2): LiDAR points that
+// lie on a moving object seen by the radar are removed before they reach the odometry's map.
+//
+// Both clouds are projected onto the LiDAR frame's xy plane. For each moving radar point, the
+// LiDAR points within R_thres in xy are candidates; a candidate is removed when its squared
+// Mahalanobis distance to the radar point, under the radar point's 2 x 2 xy covariance, is
+// below d_th2^2. The plane, not 3-D, because the radar's elevation is its poorest coordinate and
+// a person or car spans the LiDAR's beams vertically.
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+#include "core/fusion/point_grid.hpp"
+
+namespace lrodom::core {
+
+struct DynamicFilterConfig {
+  float radius_m = 1.0f;  // R_thres, xy distance for a candidate
+  float gate_sq = 9.21f;  // d_th2^2: chi-square, 2 degrees of freedom, 0.99
+};
+
+// One moving radar point in the LiDAR frame's xy plane.
+struct DynamicTarget {
+  Eigen::Vector2f xy;
+  Eigen::Matrix2f covariance;  // xy block of the point's covariance rotated into the LiDAR frame
+};
+
+struct DynamicFilterStats {
+  std::uint32_t removed = 0;
+  std::uint32_t candidates = 0;        // LiDAR points within R_thres of some target (with repeats)
+  std::uint32_t singular_targets = 0;  // covariance not positive definite: target skipped
+  std::uint32_t removed_overflow = 0;  // removed points not listed: the output span was full
+};
+
+class DynamicPointFilter {
+ public:
+  explicit DynamicPointFilter(const DynamicFilterConfig& config) noexcept : config_(config) {}
+
+  // grid: built over the LiDAR scan (either plane). keep[i] != 0 marks scan point i as in
+  // use; removed points get keep[i] = 0 and their index appended to removed_out (each index at
+  // most once, in the order found). A point not kept is never a candidate.
+  DynamicFilterStats remove(std::span<const DynamicTarget> targets, const PointGrid& grid,
+                            std::span<std::uint8_t> keep,
+                            std::span<std::uint32_t> removed_out) const noexcept;
+
+  const DynamicFilterConfig& config() const noexcept { return config_; }
+
+ private:
+  DynamicFilterConfig config_;
+};
+
+}  // namespace lrodom::core

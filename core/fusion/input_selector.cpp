@@ -1,0 +1,228 @@
+#include "core/fusion/input_selector.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "core/radar/radar_noise_model.hpp"
+
+namespace lrodom::core {
+
+namespace {
+
+bool positive(double v) { return std::isfinite(v) && v > 0.0; }
+
+const SelectorConfig& validated(const SelectorConfig& c) {
+  const auto fail = [](const std::string& key, double value, const char* allowed) {
+    throw std::invalid_argument("selector." + key + ": " + std::to_string(value) + " " + allowed);
+  };
+  if (!positive(c.degeneracy.match_distance_m)) {
+    fail("match_distance_m", c.degeneracy.match_distance_m, "must be > 0");
+  }
+  if (!(c.degeneracy.usable_ratio >= 0.0f && c.degeneracy.usable_ratio < 1.0f)) {
+    fail("usable_ratio", c.degeneracy.usable_ratio, "must be in [0, 1)");
+  }
+  if (!positive(c.dynamic.radius_m)) fail("dynamic_radius_m", c.dynamic.radius_m, "must be > 0");
+  if (!positive(c.dynamic.gate_sq)) fail("dynamic_gate_sq", c.dynamic.gate_sq, "must be > 0");
+  const LidarCoverage& cov = c.degeneracy.coverage;
+  if (!(cov.min_elevation_rad + 2.0 * cov.margin_rad < cov.max_elevation_rad)) {
+    fail("coverage.max_elevation", cov.max_elevation_rad,
+         "must exceed min_elevation by more than twice the margin");
+  }
+  if (!(cov.min_range_m >= 0.0 && cov.min_range_m < cov.max_range_m)) {
+    fail("coverage.max_range_m", cov.max_range_m, "must exceed min_range_m >= 0");
+  }
+  if (c.max_lidar_points == 0 || c.max_lidar_points > 0x7FFFFFFF) {
+    fail("max_lidar_points", static_cast<double>(c.max_lidar_points), "must be in 1..2^31-1");
+  }
+  if (!(c.grid_cell_m >= 0.0f) || !std::isfinite(c.grid_cell_m)) {
+    fail("grid_cell_m", c.grid_cell_m, "must be >= 0 (0: the query radius)");
+  }
+  return c;
+}
+
+PointGridConfig grid_config(const SelectorConfig& c) {
+  // The larger radius: with cells at least as large as a query's radius it visits at most 3
+  // cells per axis.
+  const float radius = std::max(c.degeneracy.match_distance_m, c.dynamic.radius_m);
+  return PointGridConfig{c.max_lidar_points, c.grid_buckets,
+                         c.grid_cell_m > 0.0f ? c.grid_cell_m : radius};
+}
+
+}  // namespace
+
+InputSelector::InputSelector(const SelectorConfig& config, const Eigen::Isometry3d& body_from_lidar,
+                             const Eigen::Isometry3d& body_from_radar)
+    : config_(validated(config)),
+      lidar_from_body_(body_from_lidar.inverse()),
+      body_from_radar_(body_from_radar),
+      sectors_(config.sectors),
+      detector_(config.degeneracy, config.sectors.sectors),
+      filter_(config.dynamic),
+      grid_(grid_config(config)),
+      keep_(std::make_unique<std::uint8_t[]>(config.max_lidar_points)),
+      out_(config.max_lidar_points + RadarScan::kCapacity, config.max_lidar_points) {}
+
+const FusionInput& InputSelector::select(
+    const LidarScan& scan, const RadarScan& radar, const EgoVelocity& ego, const RadarSplit& split,
+    const Eigen::Isometry3d& body_then_from_body_radar_time) noexcept {
+  out_.clear();
+  out_.start_ns = scan.start_ns;
+  out_.end_ns = scan.end_ns;
+  out_.radar_time_ns = radar.time_ns;
+  out_.sequence = scan.sequence;
+  out_.ego = ego;
+
+  FusionStats& stats = out_.stats;
+  const std::size_t n = std::min(scan.size(), config_.max_lidar_points);
+  const std::span<const LidarPoint> lidar = scan.points().first(n);
+  stats.lidar_points_in = static_cast<std::uint32_t>(scan.size());
+  stats.lidar_over_capacity = static_cast<std::uint32_t>(scan.size() - n);
+  stats.radar_targets = radar.count;
+  stats.ego_valid = ego.valid();
+  std::fill_n(keep_.get(), n, std::uint8_t{1});
+
+  const Eigen::Isometry3d lidar_from_radar =
+      lidar_from_body_ * body_then_from_body_radar_time * body_from_radar_;
+  lidar_from_radar_rotation_ = lidar_from_radar.linear();
+  lidar_from_radar_r_ = lidar_from_radar_rotation_.cast<float>();
+  lidar_from_radar_t_ = lidar_from_radar.translation().cast<float>();
+
+  static_size_ = 0;
+  if (stats.ego_valid) {
+    stats.static_count = split.static_count;
+    stats.dynamic_count = split.dynamic_count;
+    stats.clutter_count = split.clutter_count;
+    stats.gated_out = split.gated_out;
+    transform_static(radar, split);
+    stats.lidar_non_finite = grid_.build(lidar, GridPlane::kXyz).dropped_non_finite;
+    stats.degeneracy = detector_.update({static_targets_.data(), static_size_}, grid_);
+  } else {
+    stats.degeneracy = detector_.hold();
+  }
+
+  const DegeneracyResult& decision = stats.degeneracy;
+  if (!decision.lidar_usable) {
+    out_.mode = FusionMode::kRadar;
+    emit_radar(radar, scan.start_ns, false);
+    return out_;
+  }
+  out_.mode = FusionMode::kLidar;
+  const bool hybrid = config_.mode == SelectorMode::kSector && decision.any_sector_degraded();
+  if (hybrid) {
+    out_.mode = FusionMode::kHybrid;
+    drop_degraded_sectors(lidar);
+  }
+  if (stats.ego_valid && split.dynamic_count > 0) remove_dynamic(lidar, radar, split);
+  emit_lidar(lidar);
+  if (hybrid) emit_radar(radar, scan.start_ns, true);
+  return out_;
+}
+
+void InputSelector::transform_static(const RadarScan& radar, const RadarSplit& split) noexcept {
+  const std::size_t count = std::min<std::size_t>(split.static_count, RadarScan::kCapacity);
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::uint16_t idx = split.static_targets[k];
+    if (idx >= radar.count) continue;  // a split from another scan; nothing to point at
+    const RadarPoint& p = radar.points[idx];
+    StaticTarget& t = static_targets_[static_size_];
+    t.lidar_position = lidar_from_radar_r_ * Eigen::Vector3f{p.x, p.y, p.z} + lidar_from_radar_t_;
+    t.sector = sectors_.sector_of(p.x, p.y);
+    static_radar_index_[static_size_] = idx;
+    ++static_size_;
+  }
+}
+
+void InputSelector::drop_degraded_sectors(std::span<const LidarPoint> lidar) noexcept {
+  // Sectors are the radar's view directions at the radar's time: a LiDAR point's sector is its
+  // azimuth in that radar frame, so a LiDAR point and a radar point on the same surface agree.
+  const Eigen::Matrix3f r = lidar_from_radar_r_.transpose();
+  const Eigen::Vector3f t = -(r * lidar_from_radar_t_);
+  const DegeneracyResult& d = out_.stats.degeneracy;
+  std::uint32_t dropped = 0;
+  for (std::size_t i = 0; i < lidar.size(); ++i) {
+    const LidarPoint& p = lidar[i];
+    // Only x and y of the point in the radar frame are needed.
+    const float x = r(0, 0) * p.x + r(0, 1) * p.y + r(0, 2) * p.z + t.x();
+    const float y = r(1, 0) * p.x + r(1, 1) * p.y + r(1, 2) * p.z + t.y();
+    const std::int32_t s = sectors_.sector_of(x, y);
+    if (s >= 0 && d.sectors[static_cast<std::size_t>(s)].degraded) {
+      keep_[i] = 0;
+      ++dropped;
+    }
+  }
+  out_.stats.lidar_dropped_in_sectors = dropped;
+}
+
+void InputSelector::remove_dynamic(std::span<const LidarPoint> lidar, const RadarScan& radar,
+                                   const RadarSplit& split) noexcept {
+  std::size_t m = 0;
+  const std::size_t count = std::min<std::size_t>(split.dynamic_count, RadarScan::kCapacity);
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::uint16_t idx = split.dynamic_targets[k];
+    if (idx >= radar.count) continue;
+    const RadarPoint& p = radar.points[idx];
+    const Eigen::Vector3f q =
+        lidar_from_radar_r_ * Eigen::Vector3f{p.x, p.y, p.z} + lidar_from_radar_t_;
+    const Eigen::Matrix3d c = lidar_from_radar_rotation_ *
+                              radar_point_covariance(p, config_.noise) *
+                              lidar_from_radar_rotation_.transpose();
+    dynamic_targets_[m].xy = q.head<2>();
+    dynamic_targets_[m].covariance = c.topLeftCorner<2, 2>().cast<float>();
+    ++m;
+  }
+  if (m == 0) return;
+  // grid_ was built over this scan's points for the degeneracy test (ego valid).
+  const DynamicFilterStats s = filter_.remove({dynamic_targets_.data(), m}, grid_,
+                                              {keep_.get(), lidar.size()}, out_.removed_storage());
+  out_.set_removed_count(s.removed - s.removed_overflow);
+  out_.stats.points_removed = s.removed;
+  out_.stats.removal_candidates = s.candidates;
+  out_.stats.singular_dynamic_targets = s.singular_targets;
+}
+
+void InputSelector::emit_lidar(std::span<const LidarPoint> lidar) noexcept {
+  FusionPoint fp;
+  fp.source = PointSource::kLidar;
+  fp.covariance.setZero();
+  for (std::size_t i = 0; i < lidar.size(); ++i) {
+    if (keep_[i] == 0) continue;
+    const LidarPoint& p = lidar[i];
+    fp.position = Eigen::Vector3f{p.x, p.y, p.z};
+    fp.intensity = p.intensity;
+    fp.time_offset_ns = static_cast<std::int32_t>(
+        std::min<std::uint32_t>(p.time_offset_ns, std::numeric_limits<std::int32_t>::max()));
+    out_.push(fp);
+  }
+}
+
+void InputSelector::emit_radar(const RadarScan& radar, TimeNs scan_start,
+                               bool degraded_sectors_only) noexcept {
+  const DegeneracyResult& d = out_.stats.degeneracy;
+  const TimeNs offset =
+      std::clamp<TimeNs>(radar.time_ns - scan_start, std::numeric_limits<std::int32_t>::min(),
+                         std::numeric_limits<std::int32_t>::max());
+  FusionPoint fp;
+  fp.source = PointSource::kRadar;
+  fp.time_offset_ns = static_cast<std::int32_t>(offset);
+  std::uint32_t added = 0;
+  for (std::size_t k = 0; k < static_size_; ++k) {
+    const StaticTarget& t = static_targets_[k];
+    if (degraded_sectors_only &&
+        (t.sector < 0 || !d.sectors[static_cast<std::size_t>(t.sector)].degraded)) {
+      continue;
+    }
+    const RadarPoint& p = radar.points[static_radar_index_[k]];
+    fp.position = t.lidar_position;
+    fp.intensity = p.snr_db;
+    fp.covariance = (lidar_from_radar_rotation_ * radar_point_covariance(p, config_.noise) *
+                     lidar_from_radar_rotation_.transpose())
+                        .cast<float>();
+    if (out_.push(fp)) ++added;
+  }
+  out_.stats.radar_points_added = added;
+}
+
+}  // namespace lrodom::core

@@ -1,0 +1,32 @@
+#pragma once
+// Configuration of the input selector, with documented defaults (the paper's thresholds).
+
+#include <cstddef>
+#include <cstdint>
+
+#include "core/fusion/degeneracy_detector.hpp"
+#include "core/fusion/dynamic_point_filter.hpp"
+#include "core/fusion/radar_sectors.hpp"
+#include "core/radar/radar_noise_model.hpp"
+
+namespace lrodom::core {
+
+// kScan: one decision for the whole scan (the paper). kSector: per radar sector, the degraded
+// sectors' LiDAR points replaced by their radar static points (beyond the paper). The scan mode
+// is the default until the smoke scenarios have measured both.
+enum class SelectorMode : std::uint8_t { kScan, kSector };
+
+struct SelectorConfig {
+  SelectorMode mode = SelectorMode::kScan;
+  DegeneracyConfig degeneracy;  // d_th1, r_thres, minimum counts, hysteresis, coverage gate
+  DynamicFilterConfig dynamic;  // R_thres, d_th2^2
+  SectorLayout sectors;         // 8 sectors over +-50 deg
+  RadarNoiseModel noise;        // radar point covariance
+  std::size_t max_lidar_points = 60000;  // a VLP-16 turn at 5 Hz is about 58,000 points
+  std::size_t grid_buckets = std::size_t{1} << 16;
+  // Cell size of the scan's grid; 0 means "the larger query radius" (d_th1 for matching,
+  // R_thres for removal), the smallest size for which a query visits at most 3 cells per axis.
+  float grid_cell_m = 0.0f;
+};
+
+}  // namespace lrodom::core

@@ -1,0 +1,7 @@
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_library(lrodom_core_radar STATIC radar_noise_model.cpp ego_velocity_config.cpp
+                                     ego_velocity.cpp)
+target_include_directories(lrodom_core_radar PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(lrodom_core_radar PUBLIC lrodom_core_common Eigen3::Eigen)
+lrodom_target_warnings(lrodom_core_radar)

@@ -1,0 +1,113 @@
+// select() allocates nothing once the selector is built: this binary replaces the global
+// operator new to count calls over 500 steady-state cycles on a VLP-16-sized scan (29,000
+// points) with 128 radar targets, in both modes, through every output mode.
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <cstdlib>
+#include <new>
+
+#include "core/fusion/body_motion.hpp"
+#include "core/fusion/input_selector.hpp"
+#include "test/core/fusion/synthetic_scene.hpp"
+
+namespace {
+// Relaxed: only the test's own thread allocates while it reads the count.
+std::atomic<std::uint64_t> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void* operator new(std::size_t size, std::align_val_t al) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  const auto a = static_cast<std::size_t>(al);
+  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size, std::align_val_t al) { return operator new(size, al); }
+// Not inlined: g++ would otherwise see free() meet a new-expression's pointer and warn
+// (-Wmismatched-new-delete), although these operators new are malloc.
+[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete[](void* p) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
+[[gnu::noinline]] void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
+
+namespace {
+
+namespace core = lrodom::core;
+namespace t = lrodom::test;
+
+TEST(SelectorAllocation, NoneOver500Cycles) {
+  const t::Scene scene;
+  core::LidarScan full(30000);
+  t::vlp16_scan(scene, 1813, full);
+  ASSERT_GT(full.size(), 28000u);
+  // Smoke in the radar's rightmost sector.
+  core::LidarScan smoke(30000);
+  for (const auto& p : full.points()) {
+    const bool hidden = t::hidden_by_smoke(p);
+    if (!hidden) smoke.grow(1)[0] = p;
+  }
+  smoke.start_ns = full.start_ns;
+  smoke.end_ns = full.end_ns;
+  core::LidarScan blind(30000);
+  blind.start_ns = full.start_ns;
+  blind.end_ns = full.end_ns;
+
+  core::RadarScan radar;
+  core::RadarSplit split;
+  core::EgoVelocity ego;
+  t::radar_targets(scene, 128, 3, radar, split, ego);
+  std::array<core::ImuSample, 60> imu{};
+  for (std::size_t i = 0; i < imu.size(); ++i) {
+    imu[i].time_ns = full.start_ns - 50'000'000 + static_cast<core::TimeNs>(i) * 5'000'000;
+    imu[i].gyro_radps = {0.0, 0.0, 0.1};
+  }
+
+  core::SelectorConfig scan_cfg;
+  core::SelectorConfig sector_cfg;
+  sector_cfg.mode = core::SelectorMode::kSector;
+  core::InputSelector by_scan(scan_cfg, t::body_from_lidar(), t::body_from_radar());
+  core::InputSelector by_sector(sector_cfg, t::body_from_lidar(), t::body_from_radar());
+  const core::LidarScan* scans[] = {&full, &smoke, &full, &blind};
+
+  std::array<int, 3> modes{};
+  const auto cycle = [&](int k) {
+    const core::LidarScan& s = *scans[k % 4];
+    const Eigen::Isometry3d motion =
+        core::body_motion_between(imu, radar.time_ns, s.end_ns, Eigen::Vector3d{8.0, 0.0, 0.0});
+    const auto& a = by_scan.select(s, radar, ego, split, motion);
+    const auto& b = by_sector.select(s, radar, ego, split, motion);
+    ++modes[static_cast<std::size_t>(a.mode)];
+    ++modes[static_cast<std::size_t>(b.mode)];
+  };
+  for (int k = 0; k < 8; ++k) cycle(k);  // warm-up
+  modes = {};
+  const std::uint64_t before = g_allocations.load(std::memory_order_relaxed);
+  for (int k = 0; k < 500; ++k) cycle(k);
+  const std::uint64_t after = g_allocations.load(std::memory_order_relaxed);
+  EXPECT_EQ(after - before, 0u);
+  EXPECT_GT(before, 0u);  // the counter does count: building the scene allocated
+  // Every output mode was exercised.
+  EXPECT_GT(modes[static_cast<std::size_t>(core::FusionMode::kLidar)], 0);
+  EXPECT_GT(modes[static_cast<std::size_t>(core::FusionMode::kRadar)], 0);
+  EXPECT_GT(modes[static_cast<std::size_t>(core::FusionMode::kHybrid)], 0);
+  EXPECT_GT(by_scan.output().stats.dynamic_count, 30);
+}
+
+}  // namespace
