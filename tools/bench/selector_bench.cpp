@@ -113,6 +113,25 @@ class DynamicTruth {
   std::vector<Sphere> spheres_;
 };
 
+// Whether a LiDAR-frame point lies in the radar's field of view.
+class RadarView {
+ public:
+  explicit RadarView(const sim::Scenario& s)
+      : radar_from_lidar_(s.radar.config.radar_in_body.inverse() * s.lidar.body_from_lidar),
+        config_(s.radar.config) {}
+  bool sees(const Eigen::Vector3d& lidar_point) const {
+    const Eigen::Vector3d p = radar_from_lidar_ * lidar_point;
+    const double range = p.norm();
+    return range >= config_.min_range_m && range <= config_.max_range_m &&
+           std::abs(std::atan2(p.y(), p.x())) <= config_.azimuth_half_fov_rad &&
+           std::abs(std::asin(p.z() / range)) <= config_.elevation_half_fov_rad;
+  }
+
+ private:
+  Eigen::Isometry3d radar_from_lidar_;
+  const sim::RadarConfig& config_;
+};
+
 // The label row whose span holds true time t, searching forward from `row`.
 std::optional<std::size_t> label_at(const sim::CsvTable& labels, std::size_t& row, core::TimeNs t) {
   while (row < labels.size() && labels.integer(row, "last_ns") < t) ++row;
@@ -133,19 +152,24 @@ double Counts::precision() const noexcept {
 }
 
 SelectorFigures run_selector_bench(const SelectorBenchOptions& options) {
-  SimulatedRun run = simulate_or_reuse(options.scenario, options.seed, options.no_cache);
-  const sim::Scenario& s = *run.scenario;
+  const SimulatedRun run = simulate_or_reuse(options.scenario, options.seed, options.no_cache);
+  SelectorFigures f = evaluate_selector(*run.scenario, run.dir, options.mode);
+  f.reused_run = run.reused;
+  return f;
+}
+
+SelectorFigures evaluate_selector(const sim::Scenario& s, const std::string& dir,
+                                  core::SelectorMode mode) {
   SelectorFigures f;
   f.scenario = s.name;
   f.seed = s.seed;
-  f.reused_run = run.reused;
 
-  const sim::CsvTable scan_labels(run.dir + "/labels/lidar_scans.csv");
-  const sim::CsvTable cycle_labels(run.dir + "/labels/radar_cycles.csv");
+  const sim::CsvTable scan_labels(dir + "/labels/lidar_scans.csv");
+  const sim::CsvTable cycle_labels(dir + "/labels/radar_cycles.csv");
   std::vector<Eigen::Vector3d> true_velocity(cycle_labels.size());
   for (std::size_t i = 0; i < cycle_labels.size(); ++i) {
     if (cycle_labels.integer(i, "cycle") != static_cast<long long>(i)) {
-      throw std::runtime_error(run.dir + "/labels/radar_cycles.csv: cycles not numbered 0, 1, ...");
+      throw std::runtime_error(dir + "/labels/radar_cycles.csv: cycles not numbered 0, 1, ...");
     }
     true_velocity[i] = {cycle_labels.number(i, "radar_vx"), cycle_labels.number(i, "radar_vy"),
                         cycle_labels.number(i, "radar_vz")};
@@ -158,11 +182,11 @@ SelectorFigures run_selector_bench(const SelectorBenchOptions& options) {
   replay_config.radar.base_id = s.radar.config.base_id;
   replay_config.radar.latency_ns = s.radar.config.frame_ready_delay_ns;
   replay_config.imu.latency_ns = s.imu.frame_ready_delay_ns;
-  SensorReplay replay(run.dir + "/lidar.pcap", run.dir + "/can.log", replay_config);
+  SensorReplay replay(dir + "/lidar.pcap", dir + "/can.log", replay_config);
 
   core::EgoVelocityEstimator estimator{core::EgoVelocityConfig{}};
   core::SelectorConfig selector_config;
-  selector_config.mode = options.mode;
+  selector_config.mode = mode;
   const Eigen::Isometry3d& body_from_radar = s.radar.config.radar_in_body;
   core::InputSelector selector(selector_config, s.lidar.body_from_lidar, body_from_radar);
 
@@ -173,6 +197,7 @@ SelectorFigures run_selector_bench(const SelectorBenchOptions& options) {
   std::vector<core::ImuSample> imu;
   std::vector<std::uint8_t> removed;
   std::size_t label_row = 0;
+  const RadarView radar_view(s);
 
   while (const core::LidarScan* scan = replay.next()) {
     for (const core::RadarScan& r : replay.radar_scans()) {
@@ -223,7 +248,7 @@ SelectorFigures run_selector_bench(const SelectorBenchOptions& options) {
     f.scans_lidar += out.mode == core::FusionMode::kLidar;
     f.scans_radar += out.mode == core::FusionMode::kRadar;
     f.scans_hybrid += out.mode == core::FusionMode::kHybrid;
-    if (options.mode == core::SelectorMode::kSector) {
+    if (mode == core::SelectorMode::kSector) {
       for (std::uint8_t i = 0; i < out.stats.degeneracy.sector_count; ++i) {
         const double affected = scan_labels.number(*label, "radar_sector" + std::to_string(i));
         count(f.sectors, affected > kDegradedFraction,
@@ -243,8 +268,12 @@ SelectorFigures run_selector_bench(const SelectorBenchOptions& options) {
       const core::TimeNs t = s.lidar.sim.clock.to_true(scan->point_time(i));
       const Eigen::Vector3d p(points[i].x, points[i].y, points[i].z);
       if (truth.dynamic(poses.to_world(p, t).cast<float>(), t)) {
-        ++f.dynamic_points;
-        f.dynamic_removed += removed[i];
+        ++f.dynamic_points_all;
+        f.dynamic_removed_all += removed[i];
+        if (radar_view.sees(p)) {
+          ++f.dynamic_points;
+          f.dynamic_removed += removed[i];
+        }
       } else {
         ++f.static_points;
         f.static_removed += removed[i];
@@ -257,6 +286,9 @@ SelectorFigures run_selector_bench(const SelectorBenchOptions& options) {
   f.dynamic_recall = f.dynamic_points > 0 ? static_cast<double>(f.dynamic_removed) /
                                                 static_cast<double>(f.dynamic_points)
                                           : kNan;
+  f.dynamic_recall_all = f.dynamic_points_all > 0 ? static_cast<double>(f.dynamic_removed_all) /
+                                                        static_cast<double>(f.dynamic_points_all)
+                                                  : kNan;
   f.static_wrongly_removed = f.static_points > 0 ? static_cast<double>(f.static_removed) /
                                                        static_cast<double>(f.static_points)
                                                  : kNan;
@@ -302,9 +334,10 @@ void print_text(const SelectorFigures& f, core::SelectorMode mode) {
                 c.recall(), c.precision(), c.true_positive + c.false_negative);
   }
   std::printf(
-      "dynamic removal on LiDAR scans: recall %.3f (%zu of %zu points on moving "
-      "objects), static wrongly removed %.4f %% (%zu of %zu)\n",
-      f.dynamic_recall, f.dynamic_removed, f.dynamic_points, 100.0 * f.static_wrongly_removed,
+      "dynamic removal on LiDAR scans: recall %.3f in the radar's view (%zu of %zu points on "
+      "moving objects), %.3f of all (%zu of %zu); static wrongly removed %.4f %% (%zu of %zu)\n",
+      f.dynamic_recall, f.dynamic_removed, f.dynamic_points, f.dynamic_recall_all,
+      f.dynamic_removed_all, f.dynamic_points_all, 100.0 * f.static_wrongly_removed,
       f.static_removed, f.static_points);
   std::printf("time per scan (ego-velocity + select, one thread): median %.3f ms, p99 %.3f ms\n",
               f.median_ms_per_scan, f.p99_ms_per_scan);
@@ -315,13 +348,14 @@ void print_json(const SelectorFigures& f, core::SelectorMode mode) {
       "{\"scenario\": \"%s\", \"seed\": %llu, \"mode\": \"%s\", \"scans\": %zu, "
       "\"ego_velocity_rmse\": %s, \"degeneracy_recall\": %s, \"degeneracy_precision\": %s, "
       "\"sector_recall\": %s, \"sector_precision\": %s, \"dynamic_recall\": %s, "
+      "\"dynamic_recall_all\": %s, "
       "\"static_wrongly_removed\": %s, \"median_ms_per_scan\": %s, \"p99_ms_per_scan\": %s}\n",
       f.scenario.c_str(), static_cast<unsigned long long>(f.seed), mode_name(mode), f.scans,
       json_number(f.ego_velocity_rmse).c_str(), json_number(f.degeneracy.recall()).c_str(),
       json_number(f.degeneracy.precision()).c_str(), json_number(f.sectors.recall()).c_str(),
       json_number(f.sectors.precision()).c_str(), json_number(f.dynamic_recall).c_str(),
-      json_number(f.static_wrongly_removed).c_str(), json_number(f.median_ms_per_scan).c_str(),
-      json_number(f.p99_ms_per_scan).c_str());
+      json_number(f.dynamic_recall_all).c_str(), json_number(f.static_wrongly_removed).c_str(),
+      json_number(f.median_ms_per_scan).c_str(), json_number(f.p99_ms_per_scan).c_str());
 }
 
 }  // namespace lrodom::bench

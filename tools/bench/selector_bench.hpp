@@ -10,8 +10,10 @@
 //   radar_sector label (affected fraction above 30 %, the scan rule's threshold);
 // - dynamic removal, on the scans the selector gave to the LiDAR alone (kLidar): a point is
 //   dynamic when it lies in a moving object's box at its own firing time (the scenario's
-//   objects, grown by 5 cm for the decoded points' own error); recall is the share of dynamic
-//   points removed, and the static points removed are the wrongly removed share;
+//   objects, grown by 5 cm for the decoded points' own error). Recall is the share of the dynamic
+//   points inside the radar's field of view that were removed: the radar cannot report what it
+//   does not see, and the LiDAR sees all round (the share over all dynamic points is printed
+//   too). The static points removed, of all static points, are the wrongly removed share;
 // - time: the ego-velocity estimate of the cycle used plus select(), on one thread.
 // Scans are matched to their labels by time (a label's span holding the scan's middle); partial
 // scans, deleted ones and those without a radar cycle before them are left out.
@@ -22,6 +24,7 @@
 #include <string>
 
 #include "core/fusion/selector_config.hpp"
+#include "tools/sim/scenario/scenario.hpp"
 
 namespace lrodom::bench {
 
@@ -51,17 +54,24 @@ struct SelectorFigures {
   std::size_t radar_cycles = 0, ego_valid = 0;
   double ego_velocity_rmse = 0.0;  // m/s, over the valid estimates, 3-D
   Counts degeneracy;
-  Counts sectors;  // sector mode only
-  std::size_t dynamic_points = 0, dynamic_removed = 0;
+  Counts sectors;                                       // sector mode only
+  std::size_t dynamic_points = 0, dynamic_removed = 0;  // in the radar's field of view
+  std::size_t dynamic_points_all = 0, dynamic_removed_all = 0;
   std::size_t static_points = 0, static_removed = 0;
-  double dynamic_recall = 0.0;
+  double dynamic_recall = 0.0;  // in the radar's field of view
+  double dynamic_recall_all = 0.0;
   double static_wrongly_removed = 0.0;
   double median_ms_per_scan = 0.0;
   double p99_ms_per_scan = 0.0;
 };
 
-// Throws on a bad scenario or unreadable files.
+// Simulates the scenario (or reuses the cached run) and evaluates it. Throws on a bad scenario or
+// unreadable files.
 SelectorFigures run_selector_bench(const SelectorBenchOptions& options);
+
+// Evaluates the run of `scenario` written into `run_dir` (by sim::run_scenario).
+SelectorFigures evaluate_selector(const sim::Scenario& scenario, const std::string& run_dir,
+                                  core::SelectorMode mode);
 
 void print_text(const SelectorFigures& f, core::SelectorMode mode);
 void print_json(const SelectorFigures& f, core::SelectorMode mode);

@@ -43,6 +43,10 @@ void validate(const RadarConfig& c) {
   require(c.elevation_rays >= 1 && c.elevation_rays <= 4096, "elevation_rays", c.elevation_rays,
           "1..4096");
   require(c.bus_share > 0.0 && c.bus_share <= 1.0, "bus_share", c.bus_share, "0 < share <= 1");
+  require(c.range_resolution_m > 0.0 && c.range_resolution_m <= 10.0, "range_resolution_m",
+          c.range_resolution_m, "0 < r <= 10 m");
+  require(c.doppler_resolution_mps > 0.0 && c.doppler_resolution_mps <= 10.0,
+          "doppler_resolution_mps", c.doppler_resolution_mps, "0 < v <= 10 m/s");
   const std::size_t bus_limit =
       max_targets_on_bus(c.bus_bit_rate_bps, c.cycle_rate_hz, c.bus_share);
   if (c.max_targets > bus_limit) {

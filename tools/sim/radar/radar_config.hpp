@@ -32,6 +32,18 @@ struct RadarConfig {
   int azimuth_rays = 96;
   int elevation_rays = 24;
 
+  // Resolution. A real radar finds its targets as peaks of a range-Doppler map and resolves only a
+  // few angles in each range-Doppler cell, so a compact object moving as one body (a pedestrian,
+  // a car) yields a handful of targets however many rays of this model hit it, while the static
+  // world, whose Doppler changes with the angle, spreads over many cells. Of the candidates in one
+  // cell of range_resolution_m by doppler_resolution_mps, the max_targets_per_cell strongest are
+  // kept (0: no limit). Values typical of 77 GHz automotive radars, chosen rather than taken from
+  // a data sheet: range resolution tens of centimetres, speed resolution about 0.1 m/s, a few
+  // angles per cell.
+  double range_resolution_m = 0.3;
+  double doppler_resolution_mps = 0.1;
+  std::size_t max_targets_per_cell = 3;
+
   // At most this many targets per cycle, clutter and ghosts included. The sensor's list holds 255
   // at most (8-bit count, ids base + 1 .. base + 255), and the bus must carry 3 + 2 n frames per
   // cycle within bus_share of its bit rate: validate() checks both.

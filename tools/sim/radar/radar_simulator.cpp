@@ -34,6 +34,7 @@ RadarSimulator::RadarSimulator(const RadarConfig& config, const Trajectory& traj
   candidate_power_.reserve(rays);
   keys_.reserve(rays);
   chosen_.reserve(rays);
+  cells_.reserve(rays);
   chosen_candidate_.reserve(config_.max_targets);
   unsorted_.reserve(config_.max_targets);
 }
@@ -42,6 +43,7 @@ std::size_t RadarSimulator::simulate_cycle(TimeNs t, std::vector<drivers::can::C
                                            std::vector<RadarTargetTruth>& truth) {
   const RadarMotion motion = radar_motion(trajectory_.state(t), config_.radar_in_body);
   cast_candidates(motion, t);
+  limit_per_resolution_cell(motion);
 
   // Spurious targets are a fraction of what the list would hold; when it is full they take the
   // place of the weakest-drawn surface targets, as in a sensor whose list length is fixed.
@@ -121,6 +123,43 @@ void RadarSimulator::cast_candidates(const RadarMotion& motion, TimeNs t) {
       candidate_power_.push_back(power);
     }
   }
+}
+
+void RadarSimulator::limit_per_resolution_cell(const RadarMotion& motion) {
+  if (config_.max_targets_per_cell == 0) return;
+  const Eigen::Isometry3d radar_from_world = motion.world_from_radar.inverse();
+  const Eigen::Matrix3d to_radar = radar_from_world.linear();
+  cells_.clear();
+  for (std::size_t i = 0; i < candidates_.size(); ++i) {
+    const Candidate& c = candidates_[i];
+    const Eigen::Vector3d p = radar_from_world * c.world_position;
+    const double v = radial_speed(p, to_radar * c.world_velocity, motion.velocity);
+    cells_.push_back({{static_cast<std::int64_t>(std::floor(p.norm() / config_.range_resolution_m)),
+                       static_cast<std::int64_t>(std::floor(v / config_.doppler_resolution_mps))},
+                      i});
+  }
+  // Cell by cell, strongest first; the index breaks ties, so the order is total.
+  std::sort(cells_.begin(), cells_.end(), [this](const auto& a, const auto& b) {
+    if (a.first != b.first) return a.first < b.first;
+    if (candidate_power_[a.second] != candidate_power_[b.second]) {
+      return candidate_power_[a.second] > candidate_power_[b.second];
+    }
+    return a.second < b.second;
+  });
+  chosen_.clear();
+  std::size_t in_cell = 0;
+  for (std::size_t k = 0; k < cells_.size(); ++k) {
+    in_cell = k > 0 && cells_[k].first == cells_[k - 1].first ? in_cell + 1 : 0;
+    if (in_cell < config_.max_targets_per_cell) chosen_.push_back(cells_[k].second);
+  }
+  // Back into cast order, so that the draws that follow do not depend on the sort.
+  std::sort(chosen_.begin(), chosen_.end());
+  for (std::size_t k = 0; k < chosen_.size(); ++k) {
+    candidates_[k] = candidates_[chosen_[k]];
+    candidate_power_[k] = candidate_power_[chosen_[k]];
+  }
+  candidates_.resize(chosen_.size());
+  candidate_power_.resize(chosen_.size());
 }
 
 std::size_t RadarSimulator::random_count(double expected) {

@@ -61,6 +61,8 @@ class RadarSimulator {
   };
 
   void cast_candidates(const RadarMotion& motion, TimeNs t);
+  // Keeps the strongest max_targets_per_cell candidates of each range-Doppler cell.
+  void limit_per_resolution_cell(const RadarMotion& motion);
   std::size_t random_count(double expected);
   void add_surface_target(const Candidate& c, const RadarMotion& motion,
                           std::vector<RadarTargetTruth>& truth);
@@ -84,6 +86,7 @@ class RadarSimulator {
   std::vector<Candidate> candidates_;
   std::vector<double> candidate_power_;
   std::vector<std::pair<double, std::size_t>> keys_;
+  std::vector<std::pair<std::pair<std::int64_t, std::int64_t>, std::size_t>> cells_;
   std::vector<std::size_t> chosen_;
   std::vector<std::size_t> chosen_candidate_;  // candidate index of each surface truth entry
   std::vector<RadarTargetTruth> unsorted_;

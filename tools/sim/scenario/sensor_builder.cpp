@@ -108,6 +108,10 @@ void read_radar(YamlMap r, Scenario& s) {
   c.azimuth_rays = static_cast<int>(r.integer("azimuth_rays", 96, 1, 4096));
   c.elevation_rays = static_cast<int>(r.integer("elevation_rays", 24, 1, 4096));
   c.max_targets = r.integer("max_targets", 128, 1, 255);
+  c.range_resolution_m = r.number("range_resolution_m", 0.3, Range{0.0, 10.0, true, false, "m"});
+  c.doppler_resolution_mps =
+      r.number("doppler_resolution_mps", 0.1, Range{0.0, 10.0, true, false, "m/s"});
+  c.max_targets_per_cell = r.integer("max_targets_per_cell", 3, 0, 255);
   c.bus_share = r.number("bus_share", 0.75, Range{0.0, 1.0, true, false});
   c.base_id = static_cast<std::uint32_t>(r.integer("base_id", 0x400, 0, 0x7FF - 255, true));
   c.power_at_1m_db = r.number("power_at_1m_db", 160.0, between(0.0, 400.0, "dB"));

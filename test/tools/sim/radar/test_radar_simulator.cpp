@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <vector>
 
@@ -156,6 +157,29 @@ TEST(RadarSimulator, StaticDopplerIsTheProjectionOfTheTrueRadarVelocity) {
   EXPECT_GT(checked, 200);
 }
 
+TEST(RadarSimulator, ARangeDopplerCellHoldsAFewTargets) {
+  // Standing still, everything static has Doppler 0, so the cells are the range bins alone. The
+  // wall's face is 9 m ahead of the radar; over +-50 deg azimuth and +-15 deg elevation its
+  // ranges run from 9 m to 9 / (cos 50 cos 15) = 14.5 m: 19 bins of 0.3 m, 3 targets each at
+  // most, and every bin the wall spans is full (it has far more hits than that).
+  const Trajectory trajectory = standing();
+  std::vector<Solid> solids{wall_at(10.0f)};
+  const World world(std::nullopt, std::move(solids));
+  RadarConfig config = quiet();
+  config.radar_in_body.translation() = Eigen::Vector3d(1.0, 0.0, 0.5);
+  RadarSimulator radar(config, trajectory, world);
+  std::vector<CanFrame> frames;
+  std::vector<RadarTargetTruth> truth;
+  radar.simulate_cycle(0, frames, truth);
+  std::map<long, int> per_bin;
+  for (const RadarTargetTruth& t : truth) ++per_bin[static_cast<long>(std::floor(t.range_m / 0.3))];
+  for (const auto& [bin, n] : per_bin) EXPECT_LE(n, 3) << "bin " << bin;
+  const double first_bin = std::floor(9.0 / 0.3);
+  const double last_bin =
+      std::floor(9.0 / (std::cos(50 * kDegToRad) * std::cos(15 * kDegToRad)) / 0.3);
+  EXPECT_NEAR(static_cast<double>(truth.size()), 3.0 * (last_bin - first_bin + 1), 6.0);
+}
+
 TEST(RadarSimulator, WallAtKnownDistance) {
   // The body stands at the origin; the radar sits 1 m ahead of it and 0.5 m up, looking forward;
   // the wall's face is at x = 10 in the world, so 9 m ahead of the radar.
@@ -164,6 +188,7 @@ TEST(RadarSimulator, WallAtKnownDistance) {
   const World world(std::nullopt, std::move(solids));
   RadarConfig config = quiet();
   config.radar_in_body.translation() = Eigen::Vector3d(1.0, 0.0, 0.5);
+  config.max_targets_per_cell = 0;  // geometry only: every hit may be a target
   RadarSimulator radar(config, trajectory, world);
   sm::RadarCycleAssembler assembler(sm::RadarCycleConfig{});
   std::vector<CanFrame> frames;
