@@ -2,6 +2,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_library(lrodom_core_fusion STATIC
   point_grid.cpp
+  range_image.cpp
   radar_sectors.cpp
   degeneracy_detector.cpp
   dynamic_point_filter.cpp

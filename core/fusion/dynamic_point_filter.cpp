@@ -7,8 +7,9 @@ DynamicFilterStats DynamicPointFilter::remove(std::span<const DynamicTarget> tar
                                               std::span<std::uint32_t> removed_out) const noexcept {
   DynamicFilterStats stats;
   std::size_t written = 0;
+  const float extent_var = config_.object_extent_sigma_m * config_.object_extent_sigma_m;
   for (const DynamicTarget& t : targets) {
-    const Eigen::Matrix2f& c = t.covariance;
+    const Eigen::Matrix2f c = t.covariance + extent_var * Eigen::Matrix2f::Identity();
     const float det = c(0, 0) * c(1, 1) - c(0, 1) * c(1, 0);
     if (!(c(0, 0) > 0.0f) || !(det > 0.0f)) {
       ++stats.singular_targets;

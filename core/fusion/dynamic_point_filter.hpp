@@ -7,6 +7,13 @@
 // Mahalanobis distance to the radar point, under the radar point's 2 x 2 xy covariance, is
 // below d_th2^2. The plane, not 3-D, because the radar's elevation is its poorest coordinate and
 // a person or car spans the LiDAR's beams vertically.
+//
+// Beyond the paper, an object-extent prior (object_extent_sigma_m = s > 0): the gate uses
+// C_xy + s^2 I instead of C_xy. The radar's covariance says where the reflecting spot is, and it
+// is small (at 10 m, 0.09 m across by 0.02 m along the ray), but the spot is somewhere on an
+// object whose LiDAR points spread over all of it (a pedestrian about 0.5 m, a car 4.5 x 1.8 m):
+// with the paper's gate only LiDAR points almost on the radar point are removed. R_thres still
+// bounds the candidates, so a large s makes the test "within R_thres" and no more.
 
 #include <Eigen/Core>
 #include <cstddef>
@@ -20,12 +27,20 @@ namespace lrodom::core {
 struct DynamicFilterConfig {
   float radius_m = 1.0f;  // R_thres, xy distance for a candidate
   float gate_sq = 9.21f;  // d_th2^2: chi-square, 2 degrees of freedom, 0.99
+  // s, added as s^2 I to the xy covariance; 0: the paper. Measured on `smoke` (scan mode,
+  // line-of-sight defaults), LiDAR points on moving objects in the radar's view removed / static
+  // points wrongly removed: s = 0: 0.32 / 0.08 %; 0.3: 0.59 / 0.53 %; 0.5 and 0.8: 0.59 / 0.56 %
+  // (R_thres caps the gate at 1 m); R_thres 2 m with s 0.7: 0.60 / 1.36 %. The rest are objects
+  // without a moving radar point that cycle, which no gate can reach.
+  float object_extent_sigma_m = 0.3f;
 };
 
 // One moving radar point in the LiDAR frame's xy plane.
 struct DynamicTarget {
   Eigen::Vector2f xy;
-  Eigen::Matrix2f covariance;  // xy block of the point's covariance rotated into the LiDAR frame
+  // xy block of the point's covariance rotated into the LiDAR frame, without the extent prior
+  // (the filter adds it).
+  Eigen::Matrix2f covariance;
 };
 
 struct DynamicFilterStats {

@@ -26,6 +26,30 @@ const SelectorConfig& validated(const SelectorConfig& c) {
   }
   if (!positive(c.dynamic.radius_m)) fail("dynamic_radius_m", c.dynamic.radius_m, "must be > 0");
   if (!positive(c.dynamic.gate_sq)) fail("dynamic_gate_sq", c.dynamic.gate_sq, "must be > 0");
+  if (!(c.dynamic.object_extent_sigma_m >= 0.0f) ||
+      !std::isfinite(c.dynamic.object_extent_sigma_m)) {
+    fail("dynamic.object_extent_sigma_m", c.dynamic.object_extent_sigma_m, "must be >= 0");
+  }
+  const DegeneracyConfig& d = c.degeneracy;
+  if (d.match_rule != MatchRule::kNearest && d.match_rule != MatchRule::kLineOfSight) {
+    fail("match_rule", static_cast<double>(d.match_rule), "must be nearest or line_of_sight");
+  }
+  if (d.scan_decision != ScanDecision::kPooledRatio &&
+      d.scan_decision != ScanDecision::kEverySector) {
+    fail("scan_decision", static_cast<double>(d.scan_decision),
+         "must be pooled_ratio or every_sector");
+  }
+  if (!(d.line_of_sight_min_share > 0.0f && d.line_of_sight_min_share <= 1.0f)) {
+    fail("line_of_sight_min_share", d.line_of_sight_min_share, "must be in (0, 1]");
+  }
+  if (!(d.line_of_sight_ring_window_deg >= 0.0f && d.line_of_sight_ring_window_deg <= 90.0f)) {
+    fail("line_of_sight_ring_window_deg", d.line_of_sight_ring_window_deg, "must be in [0, 90]");
+  }
+  if (!(d.line_of_sight_azimuth_window_deg >= 0.0f &&
+        d.line_of_sight_azimuth_window_deg <= 180.0f)) {
+    fail("line_of_sight_azimuth_window_deg", d.line_of_sight_azimuth_window_deg,
+         "must be in [0, 180]");
+  }
   const LidarCoverage& cov = c.degeneracy.coverage;
   if (!(cov.min_elevation_rad + 2.0 * cov.margin_rad < cov.max_elevation_rad)) {
     fail("coverage.max_elevation", cov.max_elevation_rad,
@@ -62,6 +86,7 @@ InputSelector::InputSelector(const SelectorConfig& config, const Eigen::Isometry
       detector_(config.degeneracy, config.sectors.sectors),
       filter_(config.dynamic),
       grid_(grid_config(config)),
+      range_image_(config.degeneracy.range_image),
       keep_(std::make_unique<std::uint8_t[]>(config.max_lidar_points)),
       out_(config.max_lidar_points + RadarScan::kCapacity, config.max_lidar_points) {}
 
@@ -97,8 +122,16 @@ const FusionInput& InputSelector::select(
     stats.clutter_count = split.clutter_count;
     stats.gated_out = split.gated_out;
     transform_static(radar, split);
-    stats.lidar_non_finite = grid_.build(lidar, GridPlane::kXyz).dropped_non_finite;
-    stats.degeneracy = detector_.update({static_targets_.data(), static_size_}, grid_);
+    const std::span<const StaticTarget> targets{static_targets_.data(), static_size_};
+    if (config_.degeneracy.match_rule == MatchRule::kLineOfSight) {
+      stats.lidar_non_finite = range_image_.build(lidar).dropped_non_finite;
+      stats.degeneracy = detector_.update(targets, range_image_);
+      // The grid serves only dynamic removal then.
+      if (split.dynamic_count > 0) grid_.build(lidar, GridPlane::kXyz);
+    } else {
+      stats.lidar_non_finite = grid_.build(lidar, GridPlane::kXyz).dropped_non_finite;
+      stats.degeneracy = detector_.update(targets, grid_);
+    }
   } else {
     stats.degeneracy = detector_.hold();
   }
@@ -174,7 +207,7 @@ void InputSelector::remove_dynamic(std::span<const LidarPoint> lidar, const Rada
     ++m;
   }
   if (m == 0) return;
-  // grid_ was built over this scan's points for the degeneracy test (ego valid).
+  // grid_ was built over this scan's points (ego valid, dynamic points present).
   const DynamicFilterStats s = filter_.remove({dynamic_targets_.data(), m}, grid_,
                                               {keep_.get(), lidar.size()}, out_.removed_storage());
   out_.set_removed_count(s.removed - s.removed_overflow);

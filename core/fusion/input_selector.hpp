@@ -23,6 +23,7 @@
 #include "core/fusion/fusion_input.hpp"
 #include "core/fusion/point_grid.hpp"
 #include "core/fusion/radar_sectors.hpp"
+#include "core/fusion/range_image.hpp"
 #include "core/fusion/selector_config.hpp"
 #include "core/radar/ego_velocity.hpp"
 
@@ -73,6 +74,8 @@ class InputSelector {
   // Over the scan, for matching radar static points (3-D, d_th1) and for dynamic removal (xy,
   // R_thres, over the grid's z cells): one build per scan serves both.
   PointGrid grid_;
+  // Over the scan, for the line-of-sight rule; built only when that rule is in use.
+  RangeImage range_image_;
   std::unique_ptr<std::uint8_t[]> keep_;  // per scan point: 1 while it is to be used
   FusionInput out_;
 

@@ -18,8 +18,10 @@ enum class SelectorMode : std::uint8_t { kScan, kSector };
 
 struct SelectorConfig {
   SelectorMode mode = SelectorMode::kScan;
-  DegeneracyConfig degeneracy;  // d_th1, r_thres, minimum counts, hysteresis, coverage gate
-  DynamicFilterConfig dynamic;  // R_thres, d_th2^2
+  // d_th1, r_thres, minimum counts, hysteresis, coverage gate; the match rule (line of sight by
+  // default, the paper's nearest neighbour selectable) and how the scan is decided.
+  DegeneracyConfig degeneracy;
+  DynamicFilterConfig dynamic;  // R_thres, d_th2^2, the object-extent prior (0.3 m by default)
   SectorLayout sectors;         // 8 sectors over +-50 deg
   RadarNoiseModel noise;        // radar point covariance
   std::size_t max_lidar_points = 60000;  // a VLP-16 turn at 5 Hz is about 58,000 points

@@ -153,13 +153,16 @@ double Counts::precision() const noexcept {
 
 SelectorFigures run_selector_bench(const SelectorBenchOptions& options) {
   const SimulatedRun run = simulate_or_reuse(options.scenario, options.seed, options.no_cache);
-  SelectorFigures f = evaluate_selector(*run.scenario, run.dir, options.mode);
+  core::SelectorConfig config;
+  config.mode = options.mode;
+  SelectorFigures f = evaluate_selector(*run.scenario, run.dir, config);
   f.reused_run = run.reused;
   return f;
 }
 
 SelectorFigures evaluate_selector(const sim::Scenario& s, const std::string& dir,
-                                  core::SelectorMode mode) {
+                                  const core::SelectorConfig& selector_config) {
+  const core::SelectorMode mode = selector_config.mode;
   SelectorFigures f;
   f.scenario = s.name;
   f.seed = s.seed;
@@ -185,8 +188,6 @@ SelectorFigures evaluate_selector(const sim::Scenario& s, const std::string& dir
   SensorReplay replay(dir + "/lidar.pcap", dir + "/can.log", replay_config);
 
   core::EgoVelocityEstimator estimator{core::EgoVelocityConfig{}};
-  core::SelectorConfig selector_config;
-  selector_config.mode = mode;
   const Eigen::Isometry3d& body_from_radar = s.radar.config.radar_in_body;
   core::InputSelector selector(selector_config, s.lidar.body_from_lidar, body_from_radar);
 

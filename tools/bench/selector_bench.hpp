@@ -69,9 +69,10 @@ struct SelectorFigures {
 // unreadable files.
 SelectorFigures run_selector_bench(const SelectorBenchOptions& options);
 
-// Evaluates the run of `scenario` written into `run_dir` (by sim::run_scenario).
+// Evaluates the run of `scenario` written into `run_dir` (by sim::run_scenario) with a selector
+// of this configuration.
 SelectorFigures evaluate_selector(const sim::Scenario& scenario, const std::string& run_dir,
-                                  core::SelectorMode mode);
+                                  const core::SelectorConfig& config);
 
 void print_text(const SelectorFigures& f, core::SelectorMode mode);
 void print_json(const SelectorFigures& f, core::SelectorMode mode);

@@ -2,6 +2,7 @@ add_executable(test_core_fusion
   test_point_grid.cpp
   test_radar_sectors.cpp
   test_degeneracy_detector.cpp
+  test_line_of_sight.cpp
   test_dynamic_point_filter.cpp
   test_body_motion.cpp
   test_input_selector.cpp)

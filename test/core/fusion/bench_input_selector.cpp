@@ -1,5 +1,6 @@
 // Time per select() on a VLP-16-sized scan (about 29,000 points) with 128 radar targets (30 %
-// moving), in both modes, on a clear scan and on one with smoke ahead right; and the radar
+// moving), in both modes and with both match rules, on a clear scan and on one with smoke ahead
+// right; and the radar
 // ego-velocity estimate followed by select(), the whole per-scan radar/fusion cost.
 // Issue 5's target: median <= 2 ms per scan on one core.
 
@@ -60,6 +61,8 @@ void BM_Select(benchmark::State& state) {
   const Inputs in(smoke);
   core::SelectorConfig cfg;
   cfg.mode = sector ? core::SelectorMode::kSector : core::SelectorMode::kScan;
+  cfg.degeneracy.match_rule =
+      state.range(2) != 0 ? core::MatchRule::kLineOfSight : core::MatchRule::kNearest;
   core::InputSelector sel(cfg, t::body_from_lidar(), t::body_from_radar());
   for (auto _ : state) {
     const core::FusionInput& out = sel.select(in.scan, in.radar, in.ego, in.split, in.motion);
@@ -75,6 +78,8 @@ void BM_EgoVelocityThenSelect(benchmark::State& state) {
   core::EgoVelocityEstimator estimator{core::EgoVelocityConfig{}};
   core::SelectorConfig cfg;
   cfg.mode = sector ? core::SelectorMode::kSector : core::SelectorMode::kScan;
+  cfg.degeneracy.match_rule =
+      state.range(1) != 0 ? core::MatchRule::kLineOfSight : core::MatchRule::kNearest;
   core::InputSelector sel(cfg, t::body_from_lidar(), t::body_from_radar());
   core::RadarSplit split;
   for (auto _ : state) {
@@ -88,20 +93,16 @@ void BM_EgoVelocityThenSelect(benchmark::State& state) {
   state.counters["dynamic"] = split.dynamic_count;
 }
 
-// Args: {sector mode, smoke}.
+// Args: {sector mode, smoke, line-of-sight rule}.
 BENCHMARK(BM_Select)
-    ->ArgNames({"sector", "smoke"})
-    ->Args({0, 0})
-    ->Args({1, 0})
-    ->Args({0, 1})
-    ->Args({1, 1})
+    ->ArgNames({"sector", "smoke", "los"})
+    ->ArgsProduct({{0, 1}, {0, 1}, {0, 1}})
     ->Unit(benchmark::kMicrosecond)
     ->Repetitions(5)
     ->ReportAggregatesOnly(true);
 BENCHMARK(BM_EgoVelocityThenSelect)
-    ->ArgNames({"sector"})
-    ->Arg(0)
-    ->Arg(1)
+    ->ArgNames({"sector", "los"})
+    ->ArgsProduct({{0, 1}, {0, 1}})
     ->Unit(benchmark::kMicrosecond)
     ->Repetitions(5)
     ->ReportAggregatesOnly(true);

@@ -111,7 +111,8 @@ inline void vlp16_scan(const Scene& scene, std::size_t steps, core::LidarScan& s
       lp.z = static_cast<float>(p.z());
       lp.intensity = 40.0f;
       lp.time_offset_ns = static_cast<std::uint32_t>(100'000'000ull * s / steps);
-      lp.azimuth_cdeg = static_cast<std::uint16_t>(s * 36000 / steps);
+      // Velodyne azimuth: clockwise from x seen from above, so 360 deg minus az.
+      lp.azimuth_cdeg = static_cast<std::uint16_t>((36000 - s * 36000 / steps) % 36000);
       lp.ring = static_cast<std::uint8_t>(ring);
       lp.echo = core::EchoKind::kStrongest;
     }

@@ -45,6 +45,15 @@ std::vector<StaticTarget> targets_on_wall() {
   return t;
 }
 
+// The paper's decision (pooled ratio, no hysteresis, nearest rule), whatever the defaults.
+DegeneracyConfig paper() {
+  DegeneracyConfig c;
+  c.match_rule = MatchRule::kNearest;
+  c.scan_decision = ScanDecision::kPooledRatio;
+  c.hysteresis_scans = 0;
+  return c;
+}
+
 struct Fixture {
   PointGrid grid{PointGridConfig{10000, 4096, 1.0f}};
 };
@@ -52,7 +61,7 @@ struct Fixture {
 TEST(DegeneracyDetector, AllRadarPointsOnLidarSurfacesGiveRatioOne) {
   Fixture f;
   f.grid.build(wall([](float) { return true; }), GridPlane::kXyz);
-  DegeneracyDetector det(DegeneracyConfig{}, 2);
+  DegeneracyDetector det(paper(), 2);
   const auto& r = det.update(targets_on_wall(), f.grid);
   EXPECT_EQ(r.considered, 12);
   EXPECT_EQ(r.matched, 12);
@@ -65,7 +74,7 @@ TEST(DegeneracyDetector, HalfTheLidarGoneGivesHalfAndNotUsable) {
   Fixture f;
   // The right half of the wall (y < 0) is hidden, as by smoke that returns nothing.
   f.grid.build(wall([](float y) { return y >= 0.0f; }), GridPlane::kXyz);
-  DegeneracyDetector det(DegeneracyConfig{}, 2);
+  DegeneracyDetector det(paper(), 2);
   const auto& r = det.update(targets_on_wall(), f.grid);
   EXPECT_EQ(r.considered, 12);
   EXPECT_EQ(r.matched, 6);
@@ -83,7 +92,7 @@ TEST(DegeneracyDetector, HalfTheLidarGoneGivesHalfAndNotUsable) {
 TEST(DegeneracyDetector, MatchDistanceIsTheThreshold) {
   Fixture f;
   f.grid.build(wall([](float) { return true; }), GridPlane::kXyz);
-  DegeneracyDetector det(DegeneracyConfig{}, 1);
+  DegeneracyDetector det(paper(), 1);
   std::vector<StaticTarget> t;
   for (int k = 0; k < 10; ++k) t.push_back({{9.05f, 0.1f * static_cast<float>(k), 0.0f}, 0});
   for (int k = 0; k < 5; ++k) t.push_back({{8.9f, 0.1f * static_cast<float>(k), 0.0f}, 0});
@@ -94,7 +103,7 @@ TEST(DegeneracyDetector, MatchDistanceIsTheThreshold) {
 
 TEST(DegeneracyDetector, TooFewPointsKeepThePreviousDecision) {
   Fixture f;
-  DegeneracyDetector det(DegeneracyConfig{}, 2);
+  DegeneracyDetector det(paper(), 2);
   f.grid.build(wall([](float y) { return y >= 0.0f; }), GridPlane::kXyz);
   ASSERT_FALSE(det.update(targets_on_wall(), f.grid).lidar_usable);
   // Nine points, all matched: would say usable, but nine is below the minimum of ten.
@@ -114,7 +123,7 @@ TEST(DegeneracyDetector, TooFewPointsKeepThePreviousDecision) {
 
 TEST(DegeneracyDetector, HysteresisNeedsKConsecutiveScans) {
   Fixture f;
-  DegeneracyConfig cfg;
+  DegeneracyConfig cfg = paper();
   cfg.hysteresis_scans = 3;
   DegeneracyDetector det(cfg, 2);
   PointGrid good{PointGridConfig{10000, 4096, 1.0f}};
@@ -146,7 +155,7 @@ TEST(DegeneracyDetector, RadarPointsBelowTheLowestBeamDoNotCount) {
   }
   // Beyond the LiDAR's range.
   t.push_back({{120.0f, 0.0f, 0.0f}, 1});
-  DegeneracyDetector det(DegeneracyConfig{}, 2);
+  DegeneracyDetector det(paper(), 2);
   const auto& r = det.update(t, f.grid);
   EXPECT_EQ(r.static_points, 33);
   EXPECT_EQ(r.considered, 12);
@@ -154,7 +163,7 @@ TEST(DegeneracyDetector, RadarPointsBelowTheLowestBeamDoNotCount) {
   EXPECT_TRUE(r.lidar_usable);
 
   // Without the gate the same scan reads as blinded: 12 of 33.
-  DegeneracyConfig open;
+  DegeneracyConfig open = paper();
   open.coverage.min_elevation_rad = -89.0 * kDeg;
   open.coverage.max_elevation_rad = 89.0 * kDeg;
   open.coverage.max_range_m = 1000.0;
@@ -165,7 +174,7 @@ TEST(DegeneracyDetector, RadarPointsBelowTheLowestBeamDoNotCount) {
 }
 
 TEST(DegeneracyDetector, CoverageEdgesWithMargin) {
-  DegeneracyDetector det(DegeneracyConfig{}, 1);
+  DegeneracyDetector det(paper(), 1);
   const auto at = [](double el_deg, double range) {
     const double el = el_deg * kDeg;
     return Eigen::Vector3f{static_cast<float>(range * std::cos(el)), 0.0f,
@@ -183,13 +192,62 @@ TEST(DegeneracyDetector, CoverageEdgesWithMargin) {
 TEST(DegeneracyDetector, SectorsWithTooFewPointsKeepTheirState) {
   Fixture f;
   f.grid.build(wall([](float y) { return y >= 0.0f; }), GridPlane::kXyz);
-  DegeneracyConfig cfg;
+  DegeneracyConfig cfg = paper();
   cfg.min_sector_points = 7;  // each sector here has 6
   DegeneracyDetector det(cfg, 2);
   const auto& r = det.update(targets_on_wall(), f.grid);
   EXPECT_FALSE(r.sectors[0].decided);
   EXPECT_FALSE(r.sectors[0].degraded);
   EXPECT_FALSE(r.lidar_usable);  // the scan as a whole has 12 >= 10
+}
+
+TEST(DegeneracyDetector, EverySectorDecisionNeedsAllDecidedSectorsDegraded) {
+  Fixture f;
+  // Four sectors of three points: y = -2..-7 split into sectors 0 (|y| <= 4) and 1, y = 2..7
+  // into 2 and 3.
+  std::vector<StaticTarget> t = targets_on_wall();
+  for (StaticTarget& p : t) {
+    const float y = p.lidar_position.y();
+    p.sector = (y < 0.0f ? 0 : 2) + (std::abs(y) > 4.5f ? 1 : 0);
+  }
+  DegeneracyConfig cfg = paper();
+  cfg.scan_decision = ScanDecision::kEverySector;
+  cfg.min_sector_points = 3;
+  DegeneracyDetector det(cfg, 4);
+  DegeneracyDetector pooled(
+      [&] {
+        DegeneracyConfig c = cfg;
+        c.scan_decision = ScanDecision::kPooledRatio;
+        return c;
+      }(),
+      4);
+
+  // The right half hidden: pooled 6 / 12 reads blind, but sectors 2 and 3 see.
+  f.grid.build(wall([](float y) { return y >= 0.0f; }), GridPlane::kXyz);
+  EXPECT_FALSE(pooled.update(t, f.grid).lidar_usable);
+  const auto& r = det.update(t, f.grid);
+  EXPECT_FLOAT_EQ(r.ratio, 0.5f);
+  EXPECT_TRUE(r.decided);
+  EXPECT_TRUE(r.lidar_usable);
+  EXPECT_TRUE(r.sectors[0].degraded);
+  EXPECT_TRUE(r.sectors[1].degraded);
+  EXPECT_FALSE(r.sectors[2].degraded);
+  EXPECT_FALSE(r.sectors[3].degraded);
+
+  // All hidden but y > 6.5, near two points of sector 3 (2 of 3: degraded too): every sector
+  // degraded.
+  f.grid.build(wall([](float y) { return y > 6.5f; }), GridPlane::kXyz);
+  const auto& all = det.update(t, f.grid);
+  EXPECT_EQ(all.matched, 2);
+  EXPECT_FALSE(all.lidar_usable);
+  EXPECT_TRUE(all.switched);
+
+  // Only two sectors decided (three needed): the decision is kept.
+  f.grid.build(wall([](float) { return true; }), GridPlane::kXyz);
+  std::vector<StaticTarget> two(t.begin(), t.begin() + 6);  // y = -2, 2, -3, 3, -4, 4
+  const auto& held = det.update(two, f.grid);
+  EXPECT_FALSE(held.decided);
+  EXPECT_FALSE(held.lidar_usable);
 }
 
 }  // namespace

@@ -22,12 +22,19 @@ LidarPoint at(float x, float y, float z = 0.0f) {
   return p;
 }
 
+// The paper's gate, whatever the default extent prior.
+DynamicFilterConfig paper() {
+  DynamicFilterConfig c;
+  c.object_extent_sigma_m = 0.0f;
+  return c;
+}
+
 std::vector<std::uint32_t> run(const std::vector<LidarPoint>& pts, const DynamicTarget& t,
-                               std::vector<std::uint8_t>& keep,
-                               DynamicFilterStats* stats = nullptr) {
+                               std::vector<std::uint8_t>& keep, DynamicFilterStats* stats = nullptr,
+                               const DynamicFilterConfig& config = paper()) {
   PointGrid grid(PointGridConfig{1000, 256, 1.0f});
   grid.build(pts, GridPlane::kXy);
-  DynamicPointFilter filter{DynamicFilterConfig{}};
+  DynamicPointFilter filter{config};
   std::vector<std::uint32_t> removed(pts.size());
   const auto s = filter.remove({&t, 1}, grid, keep, removed);
   removed.resize(s.removed);
@@ -106,10 +113,48 @@ TEST(DynamicPointFilter, FullOutputIsCounted) {
   grid.build(pts, GridPlane::kXy);
   std::vector<std::uint8_t> keep(3, 1);
   std::vector<std::uint32_t> removed(2);
-  const auto s = DynamicPointFilter{DynamicFilterConfig{}}.remove({&t, 1}, grid, keep, removed);
+  const auto s = DynamicPointFilter{paper()}.remove({&t, 1}, grid, keep, removed);
   EXPECT_EQ(s.removed, 3u);
   EXPECT_EQ(s.removed_overflow, 1u);
   EXPECT_EQ(keep, (std::vector<std::uint8_t>{0, 0, 0}));
+}
+
+TEST(DynamicPointFilter, ExtentPriorWidensTheGateIsotropically) {
+  // A pedestrian's radar point at 10 m straight ahead: sigma 0.09 m across (y), 0.02 m along
+  // (x). With s = 0.3 m: C + s^2 I = diag(0.0004 + 0.09, 0.0081 + 0.09) = diag(0.0904, 0.0981).
+  DynamicTarget t{{10.0f, 0.0f}, Eigen::Matrix2f{{0.0004f, 0.0f}, {0.0f, 0.0081f}}};
+  const std::vector<LidarPoint> pts{
+      at(10.9f, 0.0f),    // 0: 0.81 / 0.0904 = 8.96, removed (paper: 2025)
+      at(10.0f, 0.9f),    // 1: 0.81 / 0.0981 = 8.26, removed (paper: 100)
+      at(10.0f, -0.95f),  // 2: 0.9025 / 0.0981 = 9.20, removed
+      at(10.95f, 0.0f),   // 3: 0.9025 / 0.0904 = 9.98, kept
+      at(10.6f, 0.6f),    // 4: 0.36 / 0.0904 + 0.36 / 0.0981 = 3.98 + 3.67 = 7.65, removed
+      at(10.7f, 0.7f),    // 5: 0.49 / 0.0904 + 0.49 / 0.0981 = 5.42 + 4.99 = 10.41, kept
+      at(10.05f, 0.1f),   // 6: paper: 0.0025 / 0.0004 + 0.01 / 0.0081 = 6.25 + 1.23 = 7.48
+  };
+  DynamicFilterConfig wide = paper();
+  wide.object_extent_sigma_m = 0.3f;
+  std::vector<std::uint8_t> keep(pts.size(), 1);
+  EXPECT_EQ(run(pts, t, keep, nullptr, wide), (std::vector<std::uint32_t>{0, 1, 2, 4, 6}));
+  // The paper's gate on the same points: only the one almost on the radar point.
+  keep.assign(pts.size(), 1);
+  EXPECT_EQ(run(pts, t, keep), (std::vector<std::uint32_t>{6}));
+}
+
+TEST(DynamicPointFilter, ExtentPriorMakesAPointTargetUsableAndRadiusStillBounds) {
+  // A zero covariance is singular for the paper's gate; with s = 0.5 m it is 0.25 I, a gate of
+  // sqrt(9.21 * 0.25) = 1.52 m, cut to R_thres = 1 m.
+  DynamicTarget t{{0.0f, 0.0f}, Eigen::Matrix2f::Zero()};
+  const std::vector<LidarPoint> pts{at(0.99f, 0.0f), at(0.0f, 1.01f), at(0.7f, -0.7f)};
+  std::vector<std::uint8_t> keep(pts.size(), 1);
+  DynamicFilterStats s;
+  EXPECT_TRUE(run(pts, t, keep, &s).empty());
+  EXPECT_EQ(s.singular_targets, 1u);
+  DynamicFilterConfig wide = paper();
+  wide.object_extent_sigma_m = 0.5f;
+  keep.assign(pts.size(), 1);
+  EXPECT_EQ(run(pts, t, keep, &s, wide), (std::vector<std::uint32_t>{0, 2}));
+  EXPECT_EQ(s.singular_targets, 0u);
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "core/fusion/input_selector.hpp"
@@ -56,9 +58,16 @@ EgoVelocity valid_ego() {
 void mark_static(RadarSplit& s, std::uint16_t i) { s.static_targets[s.static_count++] = i; }
 void mark_dynamic(RadarSplit& s, std::uint16_t i) { s.dynamic_targets[s.dynamic_count++] = i; }
 
+// The paper's rules (nearest match, pooled ratio, no hysteresis, no extent prior), whatever the
+// defaults: the scenes here are loose points without rings or azimuths, and the gates below are
+// hand-computed without a prior.
 SelectorConfig small_config(SelectorMode mode) {
   SelectorConfig c;
   c.mode = mode;
+  c.degeneracy.match_rule = MatchRule::kNearest;
+  c.degeneracy.scan_decision = ScanDecision::kPooledRatio;
+  c.degeneracy.hysteresis_scans = 0;
+  c.dynamic.object_extent_sigma_m = 0.0f;
   c.max_lidar_points = 20000;
   c.grid_buckets = 1u << 12;
   return c;
@@ -327,6 +336,25 @@ TEST(InputSelector, RejectsBadConfig) {
   c.sectors.sectors = 0;
   EXPECT_THROW(InputSelector(c, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()),
                std::invalid_argument);
+  const auto rejects = [](auto change, const char* key) {
+    SelectorConfig bad;
+    change(bad);
+    try {
+      InputSelector(bad, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity());
+      ADD_FAILURE() << key << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  };
+  rejects([](SelectorConfig& b) { b.degeneracy.line_of_sight_min_share = 0.0f; },
+          "line_of_sight_min_share");
+  rejects([](SelectorConfig& b) { b.degeneracy.line_of_sight_azimuth_window_deg = -1.0f; },
+          "line_of_sight_azimuth_window_deg");
+  rejects([](SelectorConfig& b) { b.degeneracy.match_rule = static_cast<MatchRule>(7); },
+          "match_rule");
+  rejects([](SelectorConfig& b) { b.degeneracy.range_image.ring_count = 0; }, "ring_count");
+  rejects([](SelectorConfig& b) { b.dynamic.object_extent_sigma_m = -0.1f; },
+          "object_extent_sigma_m");
 }
 
 }  // namespace

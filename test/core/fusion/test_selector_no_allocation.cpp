@@ -1,6 +1,7 @@
 // select() allocates nothing once the selector is built: this binary replaces the global
 // operator new to count calls over 500 steady-state cycles on a VLP-16-sized scan (29,000
-// points) with 128 radar targets, in both modes, through every output mode.
+// points) with 128 radar targets, in both modes and with both match rules, through every output
+// mode.
 
 #include <gtest/gtest.h>
 
@@ -80,13 +81,23 @@ TEST(SelectorAllocation, NoneOver500Cycles) {
   }
 
   core::SelectorConfig scan_cfg;
-  core::SelectorConfig sector_cfg;
+  scan_cfg.degeneracy.match_rule = core::MatchRule::kNearest;
+  // Switch at once, so the 4-scan cycle below goes through every output mode.
+  scan_cfg.degeneracy.hysteresis_scans = 0;
+  core::SelectorConfig sector_cfg = scan_cfg;
   sector_cfg.mode = core::SelectorMode::kSector;
+  core::SelectorConfig scan_los_cfg = scan_cfg;
+  scan_los_cfg.degeneracy.match_rule = core::MatchRule::kLineOfSight;
+  core::SelectorConfig sector_los_cfg = sector_cfg;
+  sector_los_cfg.degeneracy.match_rule = core::MatchRule::kLineOfSight;
   core::InputSelector by_scan(scan_cfg, t::body_from_lidar(), t::body_from_radar());
   core::InputSelector by_sector(sector_cfg, t::body_from_lidar(), t::body_from_radar());
+  core::InputSelector by_scan_los(scan_los_cfg, t::body_from_lidar(), t::body_from_radar());
+  core::InputSelector by_sector_los(sector_los_cfg, t::body_from_lidar(), t::body_from_radar());
   const core::LidarScan* scans[] = {&full, &smoke, &full, &blind};
 
   std::array<int, 3> modes{};
+  std::array<int, 3> los_modes{};
   const auto cycle = [&](int k) {
     const core::LidarScan& s = *scans[k % 4];
     const Eigen::Isometry3d motion =
@@ -95,9 +106,14 @@ TEST(SelectorAllocation, NoneOver500Cycles) {
     const auto& b = by_sector.select(s, radar, ego, split, motion);
     ++modes[static_cast<std::size_t>(a.mode)];
     ++modes[static_cast<std::size_t>(b.mode)];
+    const auto& c = by_scan_los.select(s, radar, ego, split, motion);
+    const auto& d = by_sector_los.select(s, radar, ego, split, motion);
+    ++los_modes[static_cast<std::size_t>(c.mode)];
+    ++los_modes[static_cast<std::size_t>(d.mode)];
   };
   for (int k = 0; k < 8; ++k) cycle(k);  // warm-up
   modes = {};
+  los_modes = {};
   const std::uint64_t before = g_allocations.load(std::memory_order_relaxed);
   for (int k = 0; k < 500; ++k) cycle(k);
   const std::uint64_t after = g_allocations.load(std::memory_order_relaxed);
@@ -107,6 +123,7 @@ TEST(SelectorAllocation, NoneOver500Cycles) {
   EXPECT_GT(modes[static_cast<std::size_t>(core::FusionMode::kLidar)], 0);
   EXPECT_GT(modes[static_cast<std::size_t>(core::FusionMode::kRadar)], 0);
   EXPECT_GT(modes[static_cast<std::size_t>(core::FusionMode::kHybrid)], 0);
+  for (const int m : los_modes) EXPECT_GT(m, 0);
   EXPECT_GT(by_scan.output().stats.dynamic_count, 30);
 }
 

@@ -1,0 +1,5 @@
+add_executable(test_tools_bench test_selector_on_sim.cpp)
+target_link_libraries(test_tools_bench PRIVATE lrodom_bench lrodom_sim_runner lrodom_sim_labels
+                      GTest::gtest_main)
+lrodom_target_warnings(test_tools_bench)
+gtest_discover_tests(test_tools_bench DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
