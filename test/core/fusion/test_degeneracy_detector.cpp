@@ -9,10 +9,12 @@
 
 #include "core/fusion/degeneracy_detector.hpp"
 #include "core/fusion/point_grid.hpp"
+#include "test/core/fusion/wall_targets.hpp"
 
 namespace {
 
 using namespace lrodom::core;
+using lrodom::test::targets_on_wall;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
@@ -32,17 +34,6 @@ std::vector<LidarPoint> wall(Keep keep) {
     }
   }
   return pts;
-}
-
-// 12 radar points on the wall at y = +-2 .. +-7 (0.05 m in front of it).
-std::vector<StaticTarget> targets_on_wall() {
-  std::vector<StaticTarget> t;
-  for (int k = 2; k <= 7; ++k) {
-    for (int sign : {-1, 1}) {
-      t.push_back(StaticTarget{{9.95f, static_cast<float>(sign * k), 0.3f}, sign < 0 ? 0 : 1});
-    }
-  }
-  return t;
 }
 
 // The paper's decision (pooled ratio, no hysteresis, nearest rule), whatever the defaults.

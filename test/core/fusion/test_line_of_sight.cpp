@@ -16,10 +16,12 @@
 #include "core/fusion/point_grid.hpp"
 #include "core/fusion/range_image.hpp"
 #include "test/core/fusion/synthetic_scene.hpp"
+#include "test/core/fusion/wall_targets.hpp"
 
 namespace {
 
 using namespace lrodom::core;
+using lrodom::test::targets_on_wall;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 // The default window: +-1.5 deg of elevation, +-1 deg of azimuth.
@@ -65,18 +67,6 @@ std::vector<LidarPoint> scan_of(WallX wall_x, Fate fate) {
 
 std::vector<LidarPoint> clear_wall() {
   return scan_of([](double) { return 10.0; }, [](int, int) { return Ray::kHit; });
-}
-
-// 12 radar points on the wall at y = +-2 .. +-7, z = 0.3 (0.05 m in front of it); sector 0 on
-// the right (y < 0), 1 on the left.
-std::vector<StaticTarget> targets_on_wall() {
-  std::vector<StaticTarget> t;
-  for (int k = 2; k <= 7; ++k) {
-    for (int sign : {-1, 1}) {
-      t.push_back(StaticTarget{{9.95f, static_cast<float>(sign * k), 0.3f}, sign < 0 ? 0 : 1});
-    }
-  }
-  return t;
 }
 
 // The line-of-sight rule with the paper's pooled decision and no hysteresis: the cases here
