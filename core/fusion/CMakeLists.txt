@@ -6,6 +6,7 @@ add_library(lrodom_core_fusion STATIC
   radar_sectors.cpp
   degeneracy_detector.cpp
   dynamic_point_filter.cpp
+  moving_target_confirmation.cpp
   body_motion.cpp
   fusion_input.cpp
   input_selector.cpp)

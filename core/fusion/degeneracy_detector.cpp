@@ -127,7 +127,7 @@ const DegeneracyResult& DegeneracyDetector::decide() noexcept {
       const bool raw_degraded = !(m.ratio > config_.usable_ratio);
       ++decided_sectors;
       degraded_sectors = static_cast<std::uint8_t>(degraded_sectors + (raw_degraded ? 1 : 0));
-      m.degraded = apply(m.degraded, raw_degraded, sector_streak_[s]);
+      m.degraded = apply(m.degraded, !(m.ratio > config_.sector_usable_ratio), sector_streak_[s]);
     }
   }
   result_.ratio = ratio(result_.matched, result_.considered);

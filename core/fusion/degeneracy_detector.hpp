@@ -75,15 +75,25 @@ enum class ScanDecision : std::uint8_t { kPooledRatio, kEverySector };
 // of all 360 deg of rays are lost, which a plume on the right does while the radar's left
 // sectors stay clear, so kEverySector keeps the LiDAR there (recall 0.012, and 82 scans called
 // blind that the 360 deg label does not); that scenario is for the sector mode. In sector mode
-// these defaults flag too many clear sectors (about 10 points each, and a clear sector matches
-// about 88 % at min_share 0.7): sector recall / precision on `smoke` 0.769 / 0.231, against
-// 0.733 / 0.584 at min_share 0.3 and 0.358 / 0.479 for the paper's rule.
+// a sector's decision rests on about 10 points, and a clear sector matches about 88 % at
+// min_share 0.7, so at usable_ratio 0.7 a sector flickers to degraded: sector recall / precision
+// on `smoke` 0.769 / 0.231 and on `smoke-partial` 0.931 / 0.108. sector_usable_ratio sets the
+// sectors' own threshold: 0.5: 0.737 / 0.414 and 0.895 / 0.198; 0.4: 0.713 / 0.554 and
+// 0.891 / 0.263; 0.3 (the default): 0.699 / 0.613 and 0.880 / 0.293; 0.2: 0.689 / 0.615 and
+// 0.876 / 0.297. The labels count the LiDAR's rays per sector, while a radar point behind a
+// thinner part of the plume already loses its line of sight, hence the low precision on
+// `smoke-partial`; the paper's rule gave 0.358 / 0.479 on `smoke`.
 struct DegeneracyConfig {
   ScanDecision scan_decision = ScanDecision::kEverySector;
   std::uint8_t min_decided_sectors = 3;  // kEverySector: fewer decided keeps the previous decision
   MatchRule match_rule = MatchRule::kLineOfSight;
-  float match_distance_m = 1.0f;         // d_th1: matched when the nearest LiDAR point is closer
-  float usable_ratio = 0.7f;             // r_thres: usable when matched / considered is above it
+  float match_distance_m = 1.0f;  // d_th1: matched when the nearest LiDAR point is closer
+  float usable_ratio = 0.7f;      // r_thres: usable when matched / considered is above it
+  // A sector's own decision in force (SectorMatch::degraded, what the sector mode acts on):
+  // usable when its ratio is above this. Lower than usable_ratio because a sector decides on
+  // about 10 points, and a clear sector's share flickers below 0.7 (see below);
+  // kEverySector's scan decision still counts sectors at usable_ratio.
+  float sector_usable_ratio = 0.3f;
   std::uint16_t min_static_points = 10;  // fewer considered: keep the previous decision
   // Per sector. Smaller than the scan's minimum: 128 targets, about 70 % static, over 8 sectors
   // leave about 10 per sector, and fewer once the coverage gate has taken the near ground.

@@ -28,11 +28,27 @@ struct DynamicFilterConfig {
   float radius_m = 1.0f;  // R_thres, xy distance for a candidate
   float gate_sq = 9.21f;  // d_th2^2: chi-square, 2 degrees of freedom, 0.99
   // s, added as s^2 I to the xy covariance; 0: the paper. Measured on `smoke` (scan mode,
-  // line-of-sight defaults), LiDAR points on moving objects in the radar's view removed / static
-  // points wrongly removed: s = 0: 0.32 / 0.08 %; 0.3: 0.59 / 0.53 %; 0.5 and 0.8: 0.59 / 0.56 %
-  // (R_thres caps the gate at 1 m); R_thres 2 m with s 0.7: 0.60 / 1.36 %. The rest are objects
-  // without a moving radar point that cycle, which no gate can reach.
+  // line-of-sight defaults, one radar cycle per scan), LiDAR points on moving objects in the
+  // radar's view removed / static points wrongly removed: s = 0: 0.32 / 0.08 %; 0.3: 0.59 /
+  // 0.53 %; 0.5 and 0.8: 0.59 / 0.56 % (R_thres caps the gate at 1 m); R_thres 2 m with s 0.7:
+  // 0.60 / 1.36 %.
   float object_extent_sigma_m = 0.3f;
+  // Moving targets of earlier radar cycles measured at most this long before the scan's end are
+  // used too (0: this scan's cycle only, the paper). Every target is carried along its line of
+  // sight by its radial ground speed to the scan's middle, the one component of the object's
+  // motion the radar measures. Why: the simulated radar reports a moving target in about 15 % of
+  // its cycles, so one cycle misses most scans' pedestrians. Measured on `carpark` (seed 1,
+  // recall in the radar's view / static wrongly removed): 0 s: 0.59 / 0.48 %; 0.25 s: 0.76 /
+  // 1.9 %, 0.5 s: 0.80 / 3.4 %, 1 s: 0.82 / 5.2 % without confirmation; with it, below.
+  float memory_s = 0.5f;
+  // When an earlier cycle is in use, a moving target removes points only when a moving target
+  // of another cycle lies within this xy distance of it (0: no confirmation); see
+  // moving_target_confirmation.hpp. On `carpark` with memory 0.5 s: 0.7 m: 0.74 / 0.67 %;
+  // 1.0 m: 0.74 / 0.87 %; 2.0 m: 0.77 / 1.44 %; memory 0.4 s, 0.7 m: 0.72 / 0.52 %;
+  // memory 0.7 s, 0.7 m: 0.76 / 1.02 %. Of the points still missed, about 18 % of all in view
+  // have no moving radar target within 4 m in any cycle of the last second: no radar-driven
+  // rule reaches them.
+  float confirm_radius_m = 0.7f;
 };
 
 // One moving radar point in the LiDAR frame's xy plane.

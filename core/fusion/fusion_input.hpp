@@ -57,6 +57,12 @@ struct FusionStats {
   std::uint32_t removal_candidates = 0;        // LiDAR points within R_thres of a moving target
   std::uint32_t radar_points_added = 0;
   std::uint32_t singular_dynamic_targets = 0;  // skipped: covariance not positive definite
+  // Moving radar targets of this scan's cycle and the earlier ones, and those of them used for
+  // removal (all, or the ones confirmed across cycles).
+  std::uint32_t dynamic_targets_pooled = 0;
+  std::uint32_t dynamic_targets_used = 0;
+  std::uint32_t earlier_cycles_used = 0;
+  std::uint32_t earlier_cycles_ignored = 0;  // past kMaxEarlierCycles
 };
 
 class FusionInput {

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/fusion/moving_target_confirmation.hpp"
 #include "core/radar/radar_noise_model.hpp"
 
 namespace lrodom::core {
@@ -24,8 +25,17 @@ const SelectorConfig& validated(const SelectorConfig& c) {
   if (!(c.degeneracy.usable_ratio >= 0.0f && c.degeneracy.usable_ratio < 1.0f)) {
     fail("usable_ratio", c.degeneracy.usable_ratio, "must be in [0, 1)");
   }
+  if (!(c.degeneracy.sector_usable_ratio >= 0.0f && c.degeneracy.sector_usable_ratio < 1.0f)) {
+    fail("sector_usable_ratio", c.degeneracy.sector_usable_ratio, "must be in [0, 1)");
+  }
   if (!positive(c.dynamic.radius_m)) fail("dynamic_radius_m", c.dynamic.radius_m, "must be > 0");
   if (!positive(c.dynamic.gate_sq)) fail("dynamic_gate_sq", c.dynamic.gate_sq, "must be > 0");
+  if (!(c.dynamic.memory_s >= 0.0f && c.dynamic.memory_s <= 10.0f)) {
+    fail("dynamic.memory_s", c.dynamic.memory_s, "must be in [0, 10]");
+  }
+  if (!(c.dynamic.confirm_radius_m >= 0.0f) || !std::isfinite(c.dynamic.confirm_radius_m)) {
+    fail("dynamic.confirm_radius_m", c.dynamic.confirm_radius_m, "must be >= 0");
+  }
   if (!(c.dynamic.object_extent_sigma_m >= 0.0f) ||
       !std::isfinite(c.dynamic.object_extent_sigma_m)) {
     fail("dynamic.object_extent_sigma_m", c.dynamic.object_extent_sigma_m, "must be >= 0");
@@ -90,9 +100,10 @@ InputSelector::InputSelector(const SelectorConfig& config, const Eigen::Isometry
       keep_(std::make_unique<std::uint8_t[]>(config.max_lidar_points)),
       out_(config.max_lidar_points + RadarScan::kCapacity, config.max_lidar_points) {}
 
-const FusionInput& InputSelector::select(
-    const LidarScan& scan, const RadarScan& radar, const EgoVelocity& ego, const RadarSplit& split,
-    const Eigen::Isometry3d& body_then_from_body_radar_time) noexcept {
+const FusionInput& InputSelector::select(const LidarScan& scan, const RadarScan& radar,
+                                         const EgoVelocity& ego, const RadarSplit& split,
+                                         const Eigen::Isometry3d& body_then_from_body_radar_time,
+                                         std::span<const EarlierRadarCycle> earlier) noexcept {
   out_.clear();
   out_.start_ns = scan.start_ns;
   out_.end_ns = scan.end_ns;
@@ -109,13 +120,12 @@ const FusionInput& InputSelector::select(
   stats.ego_valid = ego.valid();
   std::fill_n(keep_.get(), n, std::uint8_t{1});
 
-  const Eigen::Isometry3d lidar_from_radar =
-      lidar_from_body_ * body_then_from_body_radar_time * body_from_radar_;
-  lidar_from_radar_rotation_ = lidar_from_radar.linear();
-  lidar_from_radar_r_ = lidar_from_radar_rotation_.cast<float>();
-  lidar_from_radar_t_ = lidar_from_radar.translation().cast<float>();
+  lidar_from_radar_ = lidar_from_body_ * body_then_from_body_radar_time * body_from_radar_;
+  lidar_from_radar_r_ = lidar_from_radar_.linear().cast<float>();
+  lidar_from_radar_t_ = lidar_from_radar_.translation().cast<float>();
 
   static_size_ = 0;
+  bool grid_built = false;  // the grid serves both rules' dynamic removal; built once at most
   if (stats.ego_valid) {
     stats.static_count = split.static_count;
     stats.dynamic_count = split.dynamic_count;
@@ -126,10 +136,9 @@ const FusionInput& InputSelector::select(
     if (config_.degeneracy.match_rule == MatchRule::kLineOfSight) {
       stats.lidar_non_finite = range_image_.build(lidar).dropped_non_finite;
       stats.degeneracy = detector_.update(targets, range_image_);
-      // The grid serves only dynamic removal then.
-      if (split.dynamic_count > 0) grid_.build(lidar, GridPlane::kXyz);
     } else {
       stats.lidar_non_finite = grid_.build(lidar, GridPlane::kXyz).dropped_non_finite;
+      grid_built = true;
       stats.degeneracy = detector_.update(targets, grid_);
     }
   } else {
@@ -148,7 +157,8 @@ const FusionInput& InputSelector::select(
     out_.mode = FusionMode::kHybrid;
     drop_degraded_sectors(lidar);
   }
-  if (stats.ego_valid && split.dynamic_count > 0) remove_dynamic(lidar, radar, split);
+  const TimeNs scan_middle = scan.start_ns + (scan.end_ns - scan.start_ns) / 2;
+  remove_dynamic(lidar, radar, ego, split, earlier, scan_middle, grid_built);
   emit_lidar(lidar);
   if (hybrid) emit_radar(radar, scan.start_ns, true);
   return out_;
@@ -190,30 +200,74 @@ void InputSelector::drop_degraded_sectors(std::span<const LidarPoint> lidar) noe
 }
 
 void InputSelector::remove_dynamic(std::span<const LidarPoint> lidar, const RadarScan& radar,
-                                   const RadarSplit& split) noexcept {
-  std::size_t m = 0;
+                                   const EgoVelocity& ego, const RadarSplit& split,
+                                   std::span<const EarlierRadarCycle> earlier, TimeNs scan_middle,
+                                   bool grid_built) noexcept {
+  pooled_size_ = 0;
+  FusionStats& stats = out_.stats;
+  if (ego.valid()) {
+    add_dynamic_targets(radar, ego, split, lidar_from_radar_, scan_middle, 0);
+  }
+  const auto memory_ns = static_cast<TimeNs>(1e9 * static_cast<double>(config_.dynamic.memory_s));
+  for (const EarlierRadarCycle& c : earlier) {
+    if (c.scan == nullptr || c.ego == nullptr || c.split == nullptr || !c.ego->valid() ||
+        out_.end_ns - c.scan->time_ns > memory_ns || c.scan->time_ns >= radar.time_ns) {
+      continue;
+    }
+    if (stats.earlier_cycles_used == kMaxEarlierCycles) {
+      ++stats.earlier_cycles_ignored;
+      continue;
+    }
+    ++stats.earlier_cycles_used;
+    add_dynamic_targets(*c.scan, *c.ego, *c.split,
+                        lidar_from_body_ * c.body_then_from_body_radar_time * body_from_radar_,
+                        scan_middle, stats.earlier_cycles_used);
+  }
+  const std::span<CycleTarget> pooled{pooled_.data(), pooled_size_};
+  std::size_t used = 0;
+  // Confirmation needs a second cycle: with this scan's alone, its targets are used as they are.
+  if (stats.earlier_cycles_used > 0 && config_.dynamic.confirm_radius_m > 0.0f) {
+    used = confirm_across_cycles(pooled, config_.dynamic.confirm_radius_m, dynamic_targets_);
+  } else {
+    for (const CycleTarget& t : pooled) dynamic_targets_[used++] = t.target;
+  }
+  stats.dynamic_targets_pooled = static_cast<std::uint32_t>(pooled_size_);
+  stats.dynamic_targets_used = static_cast<std::uint32_t>(used);
+  if (used == 0) return;
+  if (!grid_built) grid_.build(lidar, GridPlane::kXyz);
+  const DynamicFilterStats s = filter_.remove({dynamic_targets_.data(), used}, grid_,
+                                              {keep_.get(), lidar.size()}, out_.removed_storage());
+  out_.set_removed_count(s.removed - s.removed_overflow);
+  stats.points_removed = s.removed;
+  stats.removal_candidates = s.candidates;
+  stats.singular_dynamic_targets = s.singular_targets;
+}
+
+void InputSelector::add_dynamic_targets(const RadarScan& radar, const EgoVelocity& ego,
+                                        const RadarSplit& split,
+                                        const Eigen::Isometry3d& lidar_from_radar,
+                                        TimeNs scan_middle, std::uint32_t cycle) noexcept {
+  const Eigen::Matrix3d rotation = lidar_from_radar.linear();
+  const double dt_s = 1e-9 * static_cast<double>(scan_middle - radar.time_ns);
   const std::size_t count = std::min<std::size_t>(split.dynamic_count, RadarScan::kCapacity);
-  for (std::size_t k = 0; k < count; ++k) {
+  for (std::size_t k = 0; k < count && pooled_size_ < pooled_.size(); ++k) {
     const std::uint16_t idx = split.dynamic_targets[k];
     if (idx >= radar.count) continue;
     const RadarPoint& p = radar.points[idx];
-    const Eigen::Vector3f q =
-        lidar_from_radar_r_ * Eigen::Vector3f{p.x, p.y, p.z} + lidar_from_radar_t_;
-    const Eigen::Matrix3d c = lidar_from_radar_rotation_ *
-                              radar_point_covariance(p, config_.noise) *
-                              lidar_from_radar_rotation_.transpose();
-    dynamic_targets_[m].xy = q.head<2>();
-    dynamic_targets_[m].covariance = c.topLeftCorner<2, 2>().cast<float>();
-    ++m;
+    const Eigen::Vector3d position{p.x, p.y, p.z};
+    const double range = position.norm();
+    if (!(range > 0.0)) continue;
+    // v_d = u . (v_object - v_radar), so the object's radial ground speed is v_d + u . v_radar.
+    const Eigen::Vector3d u = position / range;
+    const double radial_ground_speed = p.radial_speed_mps + u.dot(ego.velocity);
+    const Eigen::Vector3d q = lidar_from_radar * (position + dt_s * radial_ground_speed * u);
+    const Eigen::Matrix3d c =
+        rotation * radar_point_covariance(p, config_.noise) * rotation.transpose();
+    CycleTarget& t = pooled_[pooled_size_++];
+    t.target.xy = q.head<2>().cast<float>();
+    t.target.covariance = c.topLeftCorner<2, 2>().cast<float>();
+    t.cycle = cycle;
   }
-  if (m == 0) return;
-  // grid_ was built over this scan's points (ego valid, dynamic points present).
-  const DynamicFilterStats s = filter_.remove({dynamic_targets_.data(), m}, grid_,
-                                              {keep_.get(), lidar.size()}, out_.removed_storage());
-  out_.set_removed_count(s.removed - s.removed_overflow);
-  out_.stats.points_removed = s.removed;
-  out_.stats.removal_candidates = s.candidates;
-  out_.stats.singular_dynamic_targets = s.singular_targets;
 }
 
 void InputSelector::emit_lidar(std::span<const LidarPoint> lidar) noexcept {
@@ -250,8 +304,8 @@ void InputSelector::emit_radar(const RadarScan& radar, TimeNs scan_start,
     const RadarPoint& p = radar.points[static_radar_index_[k]];
     fp.position = t.lidar_position;
     fp.intensity = p.snr_db;
-    fp.covariance = (lidar_from_radar_rotation_ * radar_point_covariance(p, config_.noise) *
-                     lidar_from_radar_rotation_.transpose())
+    fp.covariance = (lidar_from_radar_.linear() * radar_point_covariance(p, config_.noise) *
+                     lidar_from_radar_.linear().transpose())
                         .cast<float>();
     if (out_.push(fp)) ++added;
   }

@@ -12,8 +12,11 @@
 namespace lrodom::core {
 
 // kScan: one decision for the whole scan (the paper). kSector: per radar sector, the degraded
-// sectors' LiDAR points replaced by their radar static points (beyond the paper). The scan mode
-// is the default until the smoke scenarios have measured both.
+// sectors' LiDAR points replaced by their radar static points (beyond the paper). Both make the
+// same scan decision (smoke, seed 1: recall / precision 0.964 / 0.964). Measured per radar
+// sector in sector mode: `smoke` 0.699 / 0.613, `smoke-partial` 0.880 / 0.293, and `carpark`
+// (no smoke) 486 of 2621 scans made hybrid. The scan mode is the default: the sector mode drops
+// more clear sectors than smoky ones.
 enum class SelectorMode : std::uint8_t { kScan, kSector };
 
 struct SelectorConfig {

@@ -196,6 +196,7 @@ SelectorFigures evaluate_selector(const sim::Scenario& s, const std::string& dir
   double squared_error = 0.0;
   std::vector<double> times_ms;
   std::vector<core::ImuSample> imu;
+  std::vector<core::EarlierRadarCycle> earlier;
   std::vector<std::uint8_t> removed;
   std::size_t label_row = 0;
   const RadarView radar_view(s);
@@ -209,7 +210,7 @@ SelectorFigures evaluate_selector(const sim::Scenario& s, const std::string& dir
       const auto start = std::chrono::steady_clock::now();
       e.ego = estimator.estimate(e.scan, e.split);
       e.ms = elapsed_ms(start);
-      if (estimated.size() > 8) estimated.pop_front();
+      if (estimated.size() > core::InputSelector::kMaxEarlierCycles + 1) estimated.pop_front();
       ++f.radar_cycles;
       if (e.ego.valid() && r.cycle_count < true_velocity.size()) {
         ++f.ego_valid;
@@ -238,14 +239,23 @@ SelectorFigures evaluate_selector(const sim::Scenario& s, const std::string& dir
             : Eigen::Vector3d::Zero();
     const Eigen::Isometry3d motion =
         core::body_motion_between(imu, radar->scan.time_ns, scan->end_ns, body_velocity);
+    earlier.clear();
+    for (const Estimated& e : estimated) {
+      if (e.scan.time_ns >= radar->scan.time_ns || !e.ego.valid()) continue;
+      earlier.push_back(
+          {&e.scan, &e.ego, &e.split,
+           core::body_motion_between(imu, e.scan.time_ns, scan->end_ns, body_velocity)});
+    }
     const auto start = std::chrono::steady_clock::now();
     const core::FusionInput& out =
-        selector.select(*scan, radar->scan, radar->ego, radar->split, motion);
+        selector.select(*scan, radar->scan, radar->ego, radar->split, motion, earlier);
     times_ms.push_back(radar->ms + elapsed_ms(start));
     ++f.scans;
 
     const bool degraded_truth = scan_labels.integer(*label, "degraded") != 0;
-    count(f.degeneracy, degraded_truth, out.mode != core::FusionMode::kLidar);
+    // The scan's decision: the whole LiDAR scan left out. A hybrid scan (sector mode) keeps its
+    // clear sectors and is graded per sector below.
+    count(f.degeneracy, degraded_truth, out.mode == core::FusionMode::kRadar);
     f.scans_lidar += out.mode == core::FusionMode::kLidar;
     f.scans_radar += out.mode == core::FusionMode::kRadar;
     f.scans_hybrid += out.mode == core::FusionMode::kHybrid;

@@ -4,6 +4,7 @@ add_executable(test_core_fusion
   test_degeneracy_detector.cpp
   test_line_of_sight.cpp
   test_dynamic_point_filter.cpp
+  test_moving_target_confirmation.cpp
   test_body_motion.cpp
   test_input_selector.cpp)
 target_link_libraries(test_core_fusion PRIVATE lrodom_core_fusion GTest::gtest_main)

@@ -1,10 +1,12 @@
 // Time per select() on a VLP-16-sized scan (about 29,000 points) with 128 radar targets (30 %
-// moving), in both modes and with both match rules, on a clear scan and on one with smoke ahead
-// right; and the radar
-// ego-velocity estimate followed by select(), the whole per-scan radar/fusion cost.
+// moving) and the 9 earlier cycles of the default 0.5 s memory, in both modes and with both
+// match rules, on a clear scan and on one with smoke ahead right; and the radar ego-velocity
+// estimate followed by select(), the whole per-scan radar/fusion cost.
 // Issue 5's target: median <= 2 ms per scan on one core.
 
 #include <benchmark/benchmark.h>
+
+#include <array>
 
 #include "core/fusion/body_motion.hpp"
 #include "core/fusion/input_selector.hpp"
@@ -22,6 +24,9 @@ struct Inputs {
   core::RadarSplit split;
   core::EgoVelocity ego;
   Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+  // The same targets 50 ms, 100 ms, ... earlier: every moving target is confirmed.
+  std::array<core::RadarScan, 9> earlier_scans;
+  std::array<core::EarlierRadarCycle, 9> earlier;
 
   explicit Inputs(bool smoke) {
     const t::Scene scene;
@@ -36,6 +41,11 @@ struct Inputs {
     t::radar_targets(scene, 128, 3, radar, split, ego);
     motion =
         core::body_motion_between({}, radar.time_ns, scan.end_ns, Eigen::Vector3d{8.0, 0.0, 0.0});
+    for (std::size_t i = 0; i < earlier.size(); ++i) {
+      earlier_scans[i] = radar;
+      earlier_scans[i].time_ns = radar.time_ns - 50'000'000 * static_cast<core::TimeNs>(i + 1);
+      earlier[i] = {&earlier_scans[i], &ego, &split, motion};
+    }
   }
 };
 
@@ -43,6 +53,7 @@ void report(benchmark::State& state, const core::FusionInput& out, std::size_t s
   state.counters["lidar_in"] = static_cast<double>(scan_size);
   state.counters["points_out"] = static_cast<double>(out.size());
   state.counters["removed"] = static_cast<double>(out.stats.points_removed);
+  state.counters["moving_used"] = static_cast<double>(out.stats.dynamic_targets_used);
   state.counters["mode"] = static_cast<double>(out.mode);
   state.counters["ratio"] = out.stats.degeneracy.ratio;
   state.counters["considered"] = out.stats.degeneracy.considered;
@@ -65,7 +76,8 @@ void BM_Select(benchmark::State& state) {
       state.range(2) != 0 ? core::MatchRule::kLineOfSight : core::MatchRule::kNearest;
   core::InputSelector sel(cfg, t::body_from_lidar(), t::body_from_radar());
   for (auto _ : state) {
-    const core::FusionInput& out = sel.select(in.scan, in.radar, in.ego, in.split, in.motion);
+    const core::FusionInput& out =
+        sel.select(in.scan, in.radar, in.ego, in.split, in.motion, in.earlier);
     const core::FusionInput* result = &out;
     benchmark::DoNotOptimize(result);
   }
@@ -84,7 +96,7 @@ void BM_EgoVelocityThenSelect(benchmark::State& state) {
   core::RadarSplit split;
   for (auto _ : state) {
     const core::EgoVelocity ego = estimator.estimate(in.radar, split);
-    const core::FusionInput& out = sel.select(in.scan, in.radar, ego, split, in.motion);
+    const core::FusionInput& out = sel.select(in.scan, in.radar, ego, split, in.motion, in.earlier);
     const core::FusionInput* result = &out;
     benchmark::DoNotOptimize(result);
   }

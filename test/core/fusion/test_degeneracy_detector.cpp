@@ -225,13 +225,18 @@ TEST(DegeneracyDetector, EverySectorDecisionNeedsAllDecidedSectorsDegraded) {
   EXPECT_FALSE(r.sectors[2].degraded);
   EXPECT_FALSE(r.sectors[3].degraded);
 
-  // All hidden but y > 6.5, near two points of sector 3 (2 of 3: degraded too): every sector
-  // degraded.
+  // All hidden but y > 6.5, near two points of sector 3 (2 of 3, under usable_ratio 0.7): every
+  // sector counts as degraded for the scan. Sector 3's own decision is taken at
+  // sector_usable_ratio (0.3): 2 of 3 keeps it clear.
+  ASSERT_FLOAT_EQ(cfg.sector_usable_ratio, 0.3f);
   f.grid.build(wall([](float y) { return y > 6.5f; }), GridPlane::kXyz);
   const auto& all = det.update(t, f.grid);
   EXPECT_EQ(all.matched, 2);
+  EXPECT_FLOAT_EQ(all.sectors[3].ratio, 2.0f / 3.0f);
   EXPECT_FALSE(all.lidar_usable);
   EXPECT_TRUE(all.switched);
+  EXPECT_TRUE(all.sectors[2].degraded);
+  EXPECT_FALSE(all.sectors[3].degraded);
 
   // Only two sectors decided (three needed): the decision is kept.
   f.grid.build(wall([](float) { return true; }), GridPlane::kXyz);

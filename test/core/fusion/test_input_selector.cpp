@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -58,7 +59,8 @@ EgoVelocity valid_ego() {
 void mark_static(RadarSplit& s, std::uint16_t i) { s.static_targets[s.static_count++] = i; }
 void mark_dynamic(RadarSplit& s, std::uint16_t i) { s.dynamic_targets[s.dynamic_count++] = i; }
 
-// The paper's rules (nearest match, pooled ratio, no hysteresis, no extent prior), whatever the
+// The paper's rules (nearest match, pooled ratio, no hysteresis, no extent prior, this scan's
+// radar cycle only), whatever the
 // defaults: the scenes here are loose points without rings or azimuths, and the gates below are
 // hand-computed without a prior.
 SelectorConfig small_config(SelectorMode mode) {
@@ -68,6 +70,7 @@ SelectorConfig small_config(SelectorMode mode) {
   c.degeneracy.scan_decision = ScanDecision::kPooledRatio;
   c.degeneracy.hysteresis_scans = 0;
   c.dynamic.object_extent_sigma_m = 0.0f;
+  c.dynamic.memory_s = 0.0f;
   c.max_lidar_points = 20000;
   c.grid_buckets = 1u << 12;
   return c;
@@ -278,6 +281,111 @@ TEST(InputSelector, DynamicRemovalThroughTheChain) {
   EXPECT_EQ(out.stats.dynamic_count, 1);
 }
 
+// Radar, LiDAR and body frames all one; the vehicle stands still. The scan spans 0..100 ms, so
+// moving targets are carried to its middle, 50 ms. An object recedes along x at 2 m/s: at 90 ms
+// (this scan's cycle) the radar sees it at 10.0 m, at 40 ms (the earlier cycle) at 9.9 m; both
+// are carried to 9.92 m. Range sigma 0.00215 r (about 0.0214 m): the gate (9.21) reaches
+// 3.03 sigma, 0.065 m, along x.
+struct RecedingObject {
+  RadarScan now, before, stale;
+  RadarSplit now_split, before_split, stale_split;
+  EgoVelocity standing;
+  LidarScan scan{10};
+
+  RecedingObject() {
+    standing = valid_ego();
+    standing.velocity.setZero();
+    now.time_ns = 90'000'000;
+    before.time_ns = 40'000'000;
+    stale.time_ns = -500'000'000;  // 0.6 s before the scan's end
+    add_radar(now, {10.0, 0.0, 0.0});
+    add_radar(now, {0.0, 8.0, 0.0});  // 1: alone, in no other cycle
+    add_radar(before, {9.9, 0.0, 0.0});
+    add_radar(stale, {0.0, 8.0, 0.0});
+    for (RadarScan* r : {&now, &before, &stale}) {
+      for (std::uint16_t i = 0; i < r->count; ++i) r->points[i].radial_speed_mps = 2.0f;
+    }
+    mark_dynamic(now_split, 0);
+    mark_dynamic(now_split, 1);
+    mark_dynamic(before_split, 0);
+    mark_dynamic(stale_split, 0);
+    scan.start_ns = 0;
+    scan.end_ns = 100'000'000;
+    add_lidar(scan, 9.92f, 0.0f, 0.0f);   // 0: on the carried object: removed
+    add_lidar(scan, 9.96f, 0.0f, 0.0f);   // 1: 0.04 m from it: removed
+    add_lidar(scan, 9.995f, 0.0f, 0.0f);  // 2: 0.075 m: kept, though 5 mm from the raw 10.0 m
+    add_lidar(scan, 0.0f, 7.92f, 0.0f);   // 3: on the lone target, carried from 8.0 m
+  }
+  std::vector<std::uint32_t> removed(const FusionInput& out) const {
+    std::vector<std::uint32_t> r(out.removed().begin(), out.removed().end());
+    std::sort(r.begin(), r.end());
+    return r;
+  }
+};
+
+TEST(InputSelector, EarlierCyclesConfirmAndCarryMovingTargets) {
+  RecedingObject o;
+  SelectorConfig c = small_config(SelectorMode::kScan);
+  c.dynamic.memory_s = 0.5f;
+  c.dynamic.confirm_radius_m = 0.5f;
+  InputSelector sel(c, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity());
+  const std::array<EarlierRadarCycle, 2> earlier{
+      EarlierRadarCycle{&o.before, &o.standing, &o.before_split, Eigen::Isometry3d::Identity()},
+      EarlierRadarCycle{&o.stale, &o.standing, &o.stale_split, Eigen::Isometry3d::Identity()}};
+  const FusionInput& out =
+      sel.select(o.scan, o.now, o.standing, o.now_split, Eigen::Isometry3d::Identity(), earlier);
+  EXPECT_EQ(o.removed(out), (std::vector<std::uint32_t>{0, 1}));
+  EXPECT_EQ(out.stats.earlier_cycles_used, 1u);  // the stale one is past memory_s
+  EXPECT_EQ(out.stats.dynamic_targets_pooled, 3u);
+  EXPECT_EQ(out.stats.dynamic_targets_used, 2u);  // the lone target is not confirmed
+
+  // An earlier cycle without a valid ego-velocity is skipped; with this scan's cycle alone
+  // there is nothing to confirm against, and its targets remove as they are (the paper).
+  EgoVelocity invalid;
+  invalid.status = EgoVelocityStatus::kTooFewTargets;
+  const std::array<EarlierRadarCycle, 1> unusable{
+      EarlierRadarCycle{&o.before, &invalid, &o.before_split, Eigen::Isometry3d::Identity()}};
+  const FusionInput& alone =
+      sel.select(o.scan, o.now, o.standing, o.now_split, Eigen::Isometry3d::Identity(), unusable);
+  EXPECT_EQ(alone.stats.earlier_cycles_used, 0u);
+  EXPECT_EQ(o.removed(alone), (std::vector<std::uint32_t>{0, 1, 3}));
+}
+
+TEST(InputSelector, WithoutMemoryThisCyclesTargetsRemoveUnconfirmed) {
+  RecedingObject o;
+  InputSelector sel(small_config(SelectorMode::kScan), Eigen::Isometry3d::Identity(),
+                    Eigen::Isometry3d::Identity());
+  const std::array<EarlierRadarCycle, 1> earlier{
+      EarlierRadarCycle{&o.before, &o.standing, &o.before_split, Eigen::Isometry3d::Identity()}};
+  const FusionInput& out =
+      sel.select(o.scan, o.now, o.standing, o.now_split, Eigen::Isometry3d::Identity(), earlier);
+  // Carried to 9.92 m all the same; the lone target removes its point.
+  EXPECT_EQ(o.removed(out), (std::vector<std::uint32_t>{0, 1, 3}));
+  EXPECT_EQ(out.stats.earlier_cycles_used, 0u);
+}
+
+TEST(InputSelector, EarlierTargetsMoveWithTheVehicle) {
+  // The earlier cycle was measured 1 m further back, the vehicle driving at 1 m/s along x then:
+  // its body frame maps to the body at scan end by a 1 m shift back along x, and the object's
+  // Doppler relative to the radar is 1 m/s (2 m/s over ground). Its target at 10.9 m is carried
+  // to 10.92 m and lands on the object at 9.92 m.
+  RecedingObject o;
+  o.before.points[0].x = 10.9f;
+  o.before.points[0].range_m = 10.9f;
+  o.before.points[0].radial_speed_mps = 1.0f;
+  EgoVelocity driving = o.standing;
+  driving.velocity = Eigen::Vector3d{1.0, 0.0, 0.0};
+  SelectorConfig c = small_config(SelectorMode::kScan);
+  c.dynamic.memory_s = 0.5f;
+  c.dynamic.confirm_radius_m = 0.5f;
+  InputSelector sel(c, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity());
+  const std::array<EarlierRadarCycle, 1> earlier{
+      EarlierRadarCycle{&o.before, &driving, &o.before_split, pose(0.0, {-1.0, 0.0, 0.0})}};
+  const FusionInput& out =
+      sel.select(o.scan, o.now, o.standing, o.now_split, Eigen::Isometry3d::Identity(), earlier);
+  EXPECT_EQ(o.removed(out), (std::vector<std::uint32_t>{0, 1}));
+}
+
 TEST(InputSelector, InvalidEgoVelocityHoldsTheDecision) {
   SmokeScene s;
   InputSelector sel(small_config(SelectorMode::kScan), s.body_from_lidar, s.body_from_radar);
@@ -355,6 +463,10 @@ TEST(InputSelector, RejectsBadConfig) {
   rejects([](SelectorConfig& b) { b.degeneracy.range_image.ring_count = 0; }, "ring_count");
   rejects([](SelectorConfig& b) { b.dynamic.object_extent_sigma_m = -0.1f; },
           "object_extent_sigma_m");
+  rejects([](SelectorConfig& b) { b.dynamic.memory_s = -1.0f; }, "memory_s");
+  rejects([](SelectorConfig& b) { b.dynamic.confirm_radius_m = -1.0f; }, "confirm_radius_m");
+  rejects([](SelectorConfig& b) { b.degeneracy.sector_usable_ratio = 1.0f; },
+          "sector_usable_ratio");
 }
 
 }  // namespace

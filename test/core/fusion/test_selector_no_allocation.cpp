@@ -1,7 +1,7 @@
 // select() allocates nothing once the selector is built: this binary replaces the global
 // operator new to count calls over 500 steady-state cycles on a VLP-16-sized scan (29,000
-// points) with 128 radar targets, in both modes and with both match rules, through every output
-// mode.
+// points) with 128 radar targets and 9 earlier cycles, in both modes and with both match rules,
+// through every output mode.
 
 #include <gtest/gtest.h>
 
@@ -74,6 +74,14 @@ TEST(SelectorAllocation, NoneOver500Cycles) {
   core::RadarSplit split;
   core::EgoVelocity ego;
   t::radar_targets(scene, 128, 3, radar, split, ego);
+  // Earlier cycles, 50 ms apart, with the same targets: they confirm the moving ones.
+  std::array<core::RadarScan, 9> earlier_scans;
+  std::array<core::EarlierRadarCycle, 9> earlier;
+  for (std::size_t i = 0; i < earlier_scans.size(); ++i) {
+    earlier_scans[i] = radar;
+    earlier_scans[i].time_ns = radar.time_ns - 50'000'000 * static_cast<core::TimeNs>(i + 1);
+    earlier[i] = {&earlier_scans[i], &ego, &split, Eigen::Isometry3d::Identity()};
+  }
   std::array<core::ImuSample, 60> imu{};
   for (std::size_t i = 0; i < imu.size(); ++i) {
     imu[i].time_ns = full.start_ns - 50'000'000 + static_cast<core::TimeNs>(i) * 5'000'000;
@@ -102,12 +110,12 @@ TEST(SelectorAllocation, NoneOver500Cycles) {
     const core::LidarScan& s = *scans[k % 4];
     const Eigen::Isometry3d motion =
         core::body_motion_between(imu, radar.time_ns, s.end_ns, Eigen::Vector3d{8.0, 0.0, 0.0});
-    const auto& a = by_scan.select(s, radar, ego, split, motion);
-    const auto& b = by_sector.select(s, radar, ego, split, motion);
+    const auto& a = by_scan.select(s, radar, ego, split, motion, earlier);
+    const auto& b = by_sector.select(s, radar, ego, split, motion, earlier);
     ++modes[static_cast<std::size_t>(a.mode)];
     ++modes[static_cast<std::size_t>(b.mode)];
-    const auto& c = by_scan_los.select(s, radar, ego, split, motion);
-    const auto& d = by_sector_los.select(s, radar, ego, split, motion);
+    const auto& c = by_scan_los.select(s, radar, ego, split, motion, earlier);
+    const auto& d = by_sector_los.select(s, radar, ego, split, motion, earlier);
     ++los_modes[static_cast<std::size_t>(c.mode)];
     ++los_modes[static_cast<std::size_t>(d.mode)];
   };
@@ -125,6 +133,11 @@ TEST(SelectorAllocation, NoneOver500Cycles) {
   EXPECT_GT(modes[static_cast<std::size_t>(core::FusionMode::kHybrid)], 0);
   for (const int m : los_modes) EXPECT_GT(m, 0);
   EXPECT_GT(by_scan.output().stats.dynamic_count, 30);
+  // The earlier cycles were in use (the loop ended on a blind scan, which removes nothing).
+  cycle(0);
+  EXPECT_EQ(by_scan.output().stats.earlier_cycles_used, 9u);
+  EXPECT_GT(by_scan.output().stats.dynamic_targets_used, 30u);
+  EXPECT_GT(by_scan.output().stats.points_removed, 0u);
 }
 
 }  // namespace
