@@ -1,0 +1,8 @@
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_library(lrodom_core_lio STATIC
+  voxel_downsample.cpp
+  voxel_map.cpp)
+target_include_directories(lrodom_core_lio PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(lrodom_core_lio PUBLIC lrodom_core_common Eigen3::Eigen)
+lrodom_target_warnings(lrodom_core_lio)
