@@ -125,13 +125,20 @@ const FusionInput& InputSelector::select(const LidarScan& scan, const RadarScan&
   lidar_from_radar_t_ = lidar_from_radar_.translation().cast<float>();
 
   static_size_ = 0;
-  bool grid_built = false;  // the grid serves both rules' dynamic removal; built once at most
   if (stats.ego_valid) {
     stats.static_count = split.static_count;
     stats.dynamic_count = split.dynamic_count;
     stats.clutter_count = split.clutter_count;
     stats.gated_out = split.gated_out;
     transform_static(radar, split);
+  }
+  if (!config_.use_lidar) {
+    out_.mode = FusionMode::kRadar;
+    emit_radar(radar, scan.start_ns, false);
+    return out_;
+  }
+  bool grid_built = false;  // the grid serves both rules' dynamic removal; built once at most
+  if (stats.ego_valid) {
     const std::span<const StaticTarget> targets{static_targets_.data(), static_size_};
     if (config_.degeneracy.match_rule == MatchRule::kLineOfSight) {
       stats.lidar_non_finite = range_image_.build(lidar).dropped_non_finite;

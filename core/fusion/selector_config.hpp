@@ -21,6 +21,9 @@ enum class SelectorMode : std::uint8_t { kScan, kSector };
 
 struct SelectorConfig {
   SelectorMode mode = SelectorMode::kScan;
+  // false: the LiDAR is never used, every scan gives the radar's static points (kRadar); the
+  // odometry's radar-only method.
+  bool use_lidar = true;
   // d_th1, r_thres, minimum counts, hysteresis, coverage gate; the match rule (line of sight by
   // default, the paper's nearest neighbour selectable) and how the scan is decided.
   DegeneracyConfig degeneracy;

@@ -1,16 +1,26 @@
 // lrodom-bench: lrodom's algorithms over simulated runs, graded against the simulator's truth.
 //
 //   lrodom-bench selector --scenario NAME [--seed N] [--mode scan|sector] [--json] [--no-cache]
+//   lrodom-bench lio --scenario NAME [--seed N] [--method lidar|radar|fusion] [--tum-out F]
+//                    [--json] [--no-cache]
 //
 // Exit status: 0 done, 1 the run failed, 2 bad usage.
+//
+// This binary replaces the global operator new to count allocations (the lio bench reports them
+// per scan); it forwards to malloc.
 
+#include <atomic>
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <new>
+#include <optional>
 #include <string>
 #include <string_view>
 
+#include "tools/bench/lio_bench.hpp"
 #include "tools/bench/selector_bench.hpp"
 
 namespace {
@@ -18,71 +28,174 @@ namespace {
 constexpr const char* kUsage =
     "usage: lrodom-bench selector --scenario NAME|FILE.yaml [--seed N] [--mode scan|sector] "
     "[--json] [--no-cache]\n"
-    "Simulates the scenario (or reuses the cached run), decodes its captures and grades the\n"
-    "radar ego-velocity, the LiDAR degeneracy decisions and the dynamic-point removal against\n"
-    "the simulator's labels.\n";
+    "       lrodom-bench lio --scenario NAME|FILE.yaml [--seed N] [--method lidar|radar|fusion]\n"
+    "                        [--tum-out FILE] [--json] [--no-cache]\n"
+    "Simulates the scenario (or reuses the cached run) and decodes its captures. selector grades\n"
+    "the radar ego-velocity, the LiDAR degeneracy decisions and the dynamic-point removal\n"
+    "against the simulator's labels; lio runs the whole odometry pipeline (drivers, selector,\n"
+    "filter) in one thread and grades the trajectory against the ground truth.\n";
 
 int usage_error(const std::string& why) {
   std::fprintf(stderr, "lrodom-bench: %s\n%s", why.c_str(), kUsage);
   return 2;
 }
 
-}  // namespace
+std::atomic<std::uint64_t> g_allocations{0};
 
-int main(int argc, char** argv) {
-  if (argc < 2) return usage_error("which bench? (selector)");
-  const std::string_view command = argv[1];
-  if (command == "--help" || command == "-h") {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
-  if (command != "selector") return usage_error("unknown bench '" + std::string(command) + "'");
-  lrodom::bench::SelectorBenchOptions options;
+// The options both benches share, and the command's own ones left for it.
+struct CommonOptions {
+  std::string scenario;
+  std::optional<std::uint64_t> seed;
   bool json = false;
+  bool no_cache = false;
+};
+
+// Parses argv[2..]; `own(arg, value)` takes a command's own option and its value (nullptr when
+// there is none) and returns false when it does not know it. Returns an error message or "".
+template <typename Own>
+std::string parse(int argc, char** argv, CommonOptions& common, Own own) {
   bool have_scenario = false;
   for (int i = 2; i < argc; ++i) {
     const std::string_view arg = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (arg == "--scenario" && has_value) {
-      options.scenario = argv[++i];
+    const char* value = i + 1 < argc ? argv[i + 1] : nullptr;
+    if (arg == "--scenario" && value != nullptr) {
+      common.scenario = argv[++i];
       have_scenario = true;
-    } else if (arg == "--seed" && has_value) {
+    } else if (arg == "--seed" && value != nullptr) {
       const std::string text = argv[++i];
       char* end = nullptr;
       errno = 0;
       const unsigned long long seed = std::strtoull(text.c_str(), &end, 0);
       if (text.empty() || text[0] == '-' || errno != 0 || *end != '\0') {
-        return usage_error("--seed needs a non-negative integer, got '" + text + "'");
+        return "--seed needs a non-negative integer, got '" + text + "'";
       }
-      options.seed = seed;
-    } else if (arg == "--mode" && has_value) {
-      const std::string_view mode = argv[++i];
-      if (mode == "scan") {
-        options.mode = lrodom::core::SelectorMode::kScan;
-      } else if (mode == "sector") {
-        options.mode = lrodom::core::SelectorMode::kSector;
-      } else {
-        return usage_error("--mode is scan or sector, got '" + std::string(mode) + "'");
-      }
+      common.seed = seed;
     } else if (arg == "--json") {
-      json = true;
+      common.json = true;
     } else if (arg == "--no-cache") {
-      options.no_cache = true;
+      common.no_cache = true;
     } else {
-      return usage_error("unknown or incomplete argument '" + std::string(arg) + "'");
+      std::string error;
+      if (!own(arg, value, error)) {
+        return error.empty() ? "unknown or incomplete argument '" + std::string(arg) + "'" : error;
+      }
+      if (value != nullptr && error.empty()) ++i;
     }
   }
-  if (!have_scenario) return usage_error("--scenario is required");
-  try {
-    const lrodom::bench::SelectorFigures figures = lrodom::bench::run_selector_bench(options);
-    if (json) {
-      lrodom::bench::print_json(figures, options.mode);
-    } else {
-      lrodom::bench::print_text(figures, options.mode);
-    }
+  return have_scenario ? "" : "--scenario is required";
+}
+
+int run_selector(int argc, char** argv) {
+  lrodom::bench::SelectorBenchOptions options;
+  CommonOptions common;
+  const std::string error =
+      parse(argc, argv, common, [&](std::string_view arg, const char* value, std::string& why) {
+        if (arg != "--mode" || value == nullptr) return false;
+        const std::string_view mode = value;
+        if (mode == "scan") {
+          options.mode = lrodom::core::SelectorMode::kScan;
+        } else if (mode == "sector") {
+          options.mode = lrodom::core::SelectorMode::kSector;
+        } else {
+          why = "--mode is scan or sector, got '" + std::string(mode) + "'";
+          return false;
+        }
+        return true;
+      });
+  if (!error.empty()) return usage_error(error);
+  options.scenario = common.scenario;
+  options.seed = common.seed;
+  options.no_cache = common.no_cache;
+  const lrodom::bench::SelectorFigures figures = lrodom::bench::run_selector_bench(options);
+  if (common.json) {
+    lrodom::bench::print_json(figures, options.mode);
+  } else {
+    lrodom::bench::print_text(figures, options.mode);
+  }
+  return 0;
+}
+
+int run_lio(int argc, char** argv) {
+  lrodom::bench::LioBenchOptions options;
+  CommonOptions common;
+  const std::string error =
+      parse(argc, argv, common, [&](std::string_view arg, const char* value, std::string& why) {
+        if (value == nullptr) return false;
+        if (arg == "--tum-out") {
+          options.tum_out = value;
+          return true;
+        }
+        if (arg != "--method") return false;
+        const std::string_view method = value;
+        if (method == "fusion") {
+          options.method = lrodom::core::OdometryMethod::kFusion;
+        } else if (method == "lidar") {
+          options.method = lrodom::core::OdometryMethod::kLidar;
+        } else if (method == "radar") {
+          options.method = lrodom::core::OdometryMethod::kRadar;
+        } else {
+          why = "--method is lidar, radar or fusion, got '" + std::string(method) + "'";
+          return false;
+        }
+        return true;
+      });
+  if (!error.empty()) return usage_error(error);
+  options.scenario = common.scenario;
+  options.seed = common.seed;
+  options.no_cache = common.no_cache;
+  const lrodom::bench::LioFigures figures = lrodom::bench::run_lio_bench(
+      options, [] { return g_allocations.load(std::memory_order_relaxed); });
+  if (common.json) {
+    lrodom::bench::print_json(figures);
+  } else {
+    lrodom::bench::print_text(figures);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void* operator new(std::size_t size, std::align_val_t al) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  const auto a = static_cast<std::size_t>(al);
+  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size, std::align_val_t al) { return operator new(size, al); }
+// Not inlined: g++ would otherwise see free() meet a new-expression's pointer and warn
+// (-Wmismatched-new-delete), although these operators new are malloc.
+[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete[](void* p) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
+[[gnu::noinline]] void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
+
+int main(int argc, char** argv) {
+  if (argc < 2) return usage_error("which bench? (selector or lio)");
+  const std::string_view command = argv[1];
+  if (command == "--help" || command == "-h") {
+    std::fputs(kUsage, stdout);
     return 0;
+  }
+  try {
+    if (command == "selector") return run_selector(argc, argv);
+    if (command == "lio") return run_lio(argc, argv);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lrodom-bench: %s\n", e.what());
     return 1;
   }
+  return usage_error("unknown bench '" + std::string(command) + "'");
 }

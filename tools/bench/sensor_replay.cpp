@@ -41,6 +41,7 @@ const core::LidarScan* SensorReplay::next() {
       break;
     }
     assembler_->add_packet(d.payload, d.capture_time_ns);
+    read_can_until(d.capture_time_ns);
     scan = sink_.take();
   }
   if (scan == nullptr && pcap_done_ && !flushed_) {
@@ -66,10 +67,12 @@ void SensorReplay::read_can_until(core::TimeNs t) {
     switch (dispatcher_.dispatch(pending_)) {
       case drivers::io::DispatchOutcome::kRadarScan:
         radar_.push_back(dispatcher_.radar_scan());
+        if (on_radar_) on_radar_(radar_.back());
         if (radar_.size() > config_.radar_history) radar_.pop_front();
         break;
       case drivers::io::DispatchOutcome::kImuSample:
         imu_.push_back(dispatcher_.imu_sample());
+        if (on_imu_) on_imu_(imu_.back());
         while (!imu_.empty() &&
                imu_.front().time_ns < imu_.back().time_ns - config_.imu_history_ns) {
           imu_.pop_front();

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -38,8 +39,14 @@ class SensorReplay {
   SensorReplay(const std::string& pcap_path, const std::string& can_path,
                const ReplayConfig& config);
 
-  // The next LiDAR scan, valid until the next call; nullptr after the last.
+  // The next LiDAR scan, valid until the next call; nullptr after the last. The CAN log is read
+  // along with the pcap, packet by packet, so radar cycles and IMU samples keep coming (to the
+  // callbacks, and into the histories) while the LiDAR is silent.
   const core::LidarScan* next();
+
+  // Called for every radar scan and IMU sample as the log is read, in time order.
+  void on_radar(std::function<void(const core::RadarScan&)> f) { on_radar_ = std::move(f); }
+  void on_imu(std::function<void(const core::ImuSample&)> f) { on_imu_ = std::move(f); }
 
   const std::deque<core::RadarScan>& radar_scans() const noexcept { return radar_; }
   const std::deque<core::ImuSample>& imu_samples() const noexcept { return imu_; }
@@ -76,6 +83,8 @@ class SensorReplay {
   Sink sink_;
   std::unique_ptr<drivers::velodyne::ScanAssembler> assembler_;
   drivers::io::CanDispatcher dispatcher_;
+  std::function<void(const core::RadarScan&)> on_radar_;
+  std::function<void(const core::ImuSample&)> on_imu_;
   bool pcap_done_ = false;
   bool flushed_ = false;
   bool can_done_ = false;

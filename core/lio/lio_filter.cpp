@@ -1,0 +1,476 @@
+#include "core/lio/lio_filter.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "core/fusion/body_motion.hpp"
+#include "core/lio/imu_initializer.hpp"
+#include "core/lio/imu_propagation.hpp"
+#include "core/lio/plane_fit.hpp"
+#include "core/lio/radar_velocity_model.hpp"
+
+namespace lrodom::core {
+namespace {
+
+Eigen::Vector3d gyro_of(const ImuSample& s) {
+  return {s.gyro_radps[0], s.gyro_radps[1], s.gyro_radps[2]};
+}
+Eigen::Vector3d accel_of(const ImuSample& s) {
+  return {s.accel_mps2[0], s.accel_mps2[1], s.accel_mps2[2]};
+}
+
+const LioConfig& validated(const LioConfig& c) {
+  const auto fail = [](const char* key, double value, const char* allowed) {
+    throw std::invalid_argument(std::string("lio.") + key + ": " + std::to_string(value) + " " +
+                                allowed);
+  };
+  if (c.max_iterations < 1 || c.max_iterations > 20) {
+    fail("max_iterations", c.max_iterations, "must be in 1..20");
+  }
+  if (!(c.convergence > 0.0)) fail("convergence", c.convergence, "must be > 0");
+  if (c.plane_neighbours < 3 || c.plane_neighbours > 20) {
+    fail("plane_neighbours", static_cast<double>(c.plane_neighbours), "must be in 3..20");
+  }
+  if (!(c.max_neighbour_distance_m > 0.0)) {
+    fail("max_neighbour_distance_m", c.max_neighbour_distance_m, "must be > 0");
+  }
+  if (!(c.lidar_noise_var_m2 > 0.0))
+    fail("lidar_noise_var_m2", c.lidar_noise_var_m2, "must be > 0");
+  if (!(c.radar_velocity_floor_mps > 0.0)) {
+    fail("radar_velocity_floor_mps", c.radar_velocity_floor_mps, "must be > 0");
+  }
+  if (!(c.max_imu_gap_s > 0.0)) fail("max_imu_gap_s", c.max_imu_gap_s, "must be > 0");
+  if (c.max_scan_points == 0) fail("max_scan_points", 0, "must be > 0");
+  if (c.pose_history < 4) fail("pose_history", static_cast<double>(c.pose_history), "must be >= 4");
+  if (!(c.init.init_window_s > 0.0))
+    fail("init.init_window_s", c.init.init_window_s, "must be > 0");
+  return c;
+}
+
+std::size_t init_buffer_capacity(const LioConfig& c) {
+  // Enough for the longer of the two initialisation windows at a 1 kHz IMU, with room to spare.
+  const double seconds = std::max(c.init.init_window_s, c.init.moving_after_s) + 1.0;
+  return static_cast<std::size_t>(seconds * 1000.0);
+}
+
+}  // namespace
+
+LioFilter::LioFilter(const LioConfig& config, const Eigen::Isometry3d& body_from_lidar,
+                     const Eigen::Isometry3d& body_from_radar)
+    : config_(validated(config)),
+      body_from_lidar_(body_from_lidar),
+      body_from_radar_(body_from_radar),
+      radar_rotation_(body_from_radar.linear()),
+      radar_lever_arm_(body_from_radar.translation()),
+      init_imu_(std::make_unique<ImuSample[]>(init_buffer_capacity(config))),
+      init_imu_capacity_(init_buffer_capacity(config)),
+      init_velocity_(std::make_unique<BodyVelocitySample[]>(kInitVelocities)),
+      history_(std::make_unique<TimedPose[]>(config.pose_history)),
+      deskewed_(std::make_unique<LidarPoint[]>(config.max_scan_points)),
+      radar_points_(std::make_unique<Eigen::Vector3d[]>(config.max_radar_points)),
+      radar_covariances_(std::make_unique<Eigen::Matrix3d[]>(config.max_radar_points)),
+      downsampler_(config.downsample),
+      map_(config.map),
+      world_points_(std::make_unique<Eigen::Vector3f[]>(config.downsample.max_voxels)),
+      neighbours_(std::make_unique<MapNeighbour[]>(config.plane_neighbours)),
+      neighbour_points_(std::make_unique<Eigen::Vector3f[]>(config.plane_neighbours)) {}
+
+void LioFilter::add_imu(const ImuSample& s) noexcept {
+  if (!std::isfinite(s.gyro_radps[0] + s.gyro_radps[1] + s.gyro_radps[2] + s.accel_mps2[0] +
+                     s.accel_mps2[1] + s.accel_mps2[2])) {
+    pending_status_ |= kLioTimeJump;  // unusable sample: treated like one out of order
+    return;
+  }
+  if (have_imu_ && s.time_ns <= last_imu_.time_ns) {
+    pending_status_ |= kLioTimeJump;
+    return;
+  }
+  if (have_imu_ &&
+      1e-9 * static_cast<double>(s.time_ns - last_imu_.time_ns) > config_.max_imu_gap_s) {
+    pending_status_ |= kLioImuGap;
+  }
+  if (!initialized_) {
+    if (init_imu_size_ == init_imu_capacity_) {
+      // Keep the newer half: the windows look back from the newest sample.
+      const std::size_t keep = init_imu_capacity_ / 2;
+      std::copy(init_imu_.get() + init_imu_size_ - keep, init_imu_.get() + init_imu_size_,
+                init_imu_.get());
+      init_imu_size_ = keep;
+    }
+    init_imu_[init_imu_size_++] = s;
+    const ImuSample previous = last_imu_;
+    last_imu_ = s;
+    have_imu_ = true;
+    (void)previous;
+    try_initialize();
+    return;
+  }
+  // Mid-point of the previous sample and this one over [time_ns_, s.time_ns]; the previous
+  // sample alone when the filter already stands past it (a scan ended in between).
+  const Eigen::Vector3d gyro = 0.5 * (gyro_of(last_imu_) + gyro_of(s));
+  const Eigen::Vector3d accel = 0.5 * (accel_of(last_imu_) + accel_of(s));
+  last_imu_ = s;
+  imu_since_scan_ = true;
+  propagate_to(s.time_ns, gyro, accel);
+}
+
+void LioFilter::try_initialize() noexcept {
+  const auto found = initialize_from_imu({init_imu_.get(), init_imu_size_},
+                                         {init_velocity_.get(), init_velocity_size_}, config_.init);
+  if (!found) return;
+  start(found->state, found->moving);
+}
+
+void LioFilter::start(const NavState& x, bool moving) noexcept {
+  x_ = x;
+  time_ns_ = last_imu_.time_ns;
+  p_.setZero();
+  const auto var = [](double sigma) { return sigma * sigma; };
+  for (int k = 0; k < 3; ++k) {
+    // Position and yaw define the world frame: certain at the start.
+    p_(kErrPosition + k, kErrPosition + k) = 1e-6;
+    p_(kErrVelocity + k, kErrVelocity + k) =
+        var(moving ? config_.init_velocity_sigma : config_.init_still_velocity_sigma);
+    p_(kErrGyroBias + k, kErrGyroBias + k) =
+        var(moving ? 10.0 * config_.init_gyro_bias_sigma : config_.init_gyro_bias_sigma);
+    p_(kErrAccelBias + k, kErrAccelBias + k) = var(config_.init_accel_bias_sigma);
+    p_(kErrGravity + k, kErrGravity + k) = var(config_.init_gravity_sigma);
+  }
+  p_(kErrRotation + 0, kErrRotation + 0) = var(config_.init_tilt_sigma);
+  p_(kErrRotation + 1, kErrRotation + 1) = var(config_.init_tilt_sigma);
+  p_(kErrRotation + 2, kErrRotation + 2) = 1e-6;
+  initialized_ = true;
+  init_imu_size_ = 0;
+  init_velocity_size_ = 0;
+  history_start_ = 0;
+  history_size_ = 0;
+  record_pose();
+}
+
+void LioFilter::propagate_to(TimeNs t, const Eigen::Vector3d& gyro,
+                             const Eigen::Vector3d& accel) noexcept {
+  if (t <= time_ns_) return;
+  const double dt = 1e-9 * static_cast<double>(t - time_ns_);
+  propagate_imu(x_, p_, gyro, accel, dt, config_.imu_noise);
+  time_ns_ = t;
+  record_pose();
+  check_finite();
+}
+
+void LioFilter::record_pose() noexcept {
+  const std::size_t cap = config_.pose_history;
+  const std::size_t slot = (history_start_ + history_size_) % cap;
+  history_[slot] = TimedPose{time_ns_, Eigen::Quaterniond(x_.rotation), x_.position};
+  if (history_size_ < cap) {
+    ++history_size_;
+  } else {
+    history_start_ = (history_start_ + 1) % cap;
+  }
+  propagated_.time_ns = time_ns_;
+  propagated_.valid = initialized_;
+  propagated_.position = x_.position;
+  propagated_.orientation = Eigen::Quaterniond(x_.rotation);
+  propagated_.velocity = x_.velocity;
+}
+
+void LioFilter::pose_at(TimeNs t, Eigen::Quaterniond& rotation,
+                        Eigen::Vector3d& position) const noexcept {
+  const std::size_t cap = config_.pose_history;
+  const auto at = [&](std::size_t k) -> const TimedPose& {
+    return history_[(history_start_ + k) % cap];
+  };
+  // Binary search for the last pose at or before t.
+  std::size_t lo = 0, hi = history_size_;
+  while (hi - lo > 1) {
+    const std::size_t mid = (lo + hi) / 2;
+    if (at(mid).time_ns <= t) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  const TimedPose& a = at(lo);
+  if (lo + 1 >= history_size_ || t <= a.time_ns) {
+    rotation = a.rotation;
+    position = a.position;
+    return;
+  }
+  const TimedPose& b = at(lo + 1);
+  const double u = static_cast<double>(t - a.time_ns) / static_cast<double>(b.time_ns - a.time_ns);
+  rotation = a.rotation.slerp(u, b.rotation);
+  position = (1.0 - u) * a.position + u * b.position;
+}
+
+void LioFilter::add_radar_velocity(TimeNs t, const EgoVelocity& ego) noexcept {
+  if (!ego.valid() || !ego.velocity.allFinite()) return;
+  const Eigen::Vector3d w = have_imu_ ? gyro_of(last_imu_) : Eigen::Vector3d::Zero();
+  if (!initialized_) {
+    // For the moving start: the body's velocity (body frame) at t.
+    if (init_velocity_size_ == kInitVelocities) {
+      std::copy(init_velocity_.get() + 1, init_velocity_.get() + kInitVelocities,
+                init_velocity_.get());
+      --init_velocity_size_;
+    }
+    init_velocity_[init_velocity_size_++] =
+        BodyVelocitySample{t, body_velocity_from_radar(ego.velocity, body_from_radar_, w)};
+    return;
+  }
+  if (!config_.use_radar_velocity) return;
+  // Measured at t; applied there when the filter has not passed it (the pipeline orders the
+  // inputs), else now: the velocity changes little over the few milliseconds of a late cycle.
+  if (t > time_ns_) propagate_to(t, gyro_of(last_imu_), accel_of(last_imu_));
+
+  const RadarVelocityPrediction predicted =
+      predict_radar_velocity(x_, w, radar_rotation_, radar_lever_arm_);
+  const Eigen::Vector3d residual = predicted.velocity - ego.velocity;
+  const Eigen::Matrix<double, 3, kErrorDim>& h = predicted.jacobian;
+  const double floor = config_.radar_velocity_floor_mps * config_.radar_velocity_floor_mps;
+  const Eigen::Matrix3d c = ego.covariance + floor * Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d s = h * p_ * h.transpose() + c;
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(s);
+  if (ldlt.info() != Eigen::Success) return;
+  if (!(residual.dot(ldlt.solve(residual)) < config_.radar_velocity_gate_sq)) {
+    pending_status_ |= kLioVelocityRejected;
+    return;
+  }
+  const Eigen::Matrix<double, kErrorDim, 3> k = (ldlt.solve(h * p_)).transpose();
+  x_ = boxplus(x_, -k * residual);
+  p_ = (ErrorCovariance::Identity() - k * h) * p_;
+  p_ = 0.5 * (p_ + p_.transpose());
+  ++velocity_updates_;
+  record_pose();
+  check_finite();
+}
+
+void LioFilter::deskew(const FusionInput& input) noexcept {
+  deskewed_size_ = 0;
+  radar_size_ = 0;
+  Eigen::Quaterniond end_rotation;
+  Eigen::Vector3d end_position;
+  pose_at(input.end_ns, end_rotation, end_position);
+  const Eigen::Matrix3d end_inverse = end_rotation.toRotationMatrix().transpose();
+  const Eigen::Matrix3d lidar_rotation = body_from_lidar_.linear();
+  const double min_range_sq = config_.min_range_m * config_.min_range_m;
+  for (const FusionPoint& fp : input.points()) {
+    const Eigen::Vector3d p_lidar = fp.position.cast<double>();
+    if (!p_lidar.allFinite()) continue;
+    if (fp.source == PointSource::kRadar) {
+      if (!config_.use_radar_points || radar_size_ == config_.max_radar_points) continue;
+      radar_points_[radar_size_] = body_from_lidar_ * p_lidar;
+      radar_covariances_[radar_size_] =
+          lidar_rotation * fp.covariance.cast<double>() * lidar_rotation.transpose();
+      ++radar_size_;
+      continue;
+    }
+    if (p_lidar.squaredNorm() < min_range_sq || deskewed_size_ == config_.max_scan_points) continue;
+    Eigen::Quaterniond q;
+    Eigen::Vector3d t;
+    pose_at(input.start_ns + fp.time_offset_ns, q, t);
+    const Eigen::Vector3d p_end =
+        end_inverse * (q * (body_from_lidar_ * p_lidar) + t - end_position);
+    LidarPoint& out = deskewed_[deskewed_size_++];
+    out = LidarPoint{};
+    out.x = static_cast<float>(p_end.x());
+    out.y = static_cast<float>(p_end.y());
+    out.z = static_cast<float>(p_end.z());
+    out.intensity = fp.intensity;
+  }
+}
+
+void LioFilter::accumulate(const NavState& x, Eigen::Matrix<double, 6, 6>& s,
+                           Eigen::Matrix<double, 6, 1>& g) noexcept {
+  s.setZero();
+  g.setZero();
+  effective_ = 0;
+  effective_radar_ = 0;
+  Eigen::Matrix3d position_information = Eigen::Matrix3d::Zero();
+  const std::size_t k = config_.plane_neighbours;
+  const std::span<MapNeighbour> found{neighbours_.get(), k};
+  const auto add = [&](const Eigen::Vector3d& p_body, double max_neighbour, double tolerance,
+                       bool radar, const Eigen::Matrix3d* covariance) {
+    const Eigen::Vector3d p_world = x.rotation * p_body + x.position;
+    const std::size_t n =
+        map_.knn(p_world.cast<float>(), k, static_cast<float>(max_neighbour), found);
+    if (n < k) return;
+    for (std::size_t i = 0; i < n; ++i) neighbour_points_[i] = found[i].point;
+    Plane plane;
+    if (!fit_plane({neighbour_points_.get(), n}, tolerance, plane)) return;
+    const double r = plane.distance(p_world);
+    double variance = config_.lidar_noise_var_m2;
+    if (radar) {
+      variance +=
+          plane.normal.dot(x.rotation * *covariance * x.rotation.transpose() * plane.normal);
+      if (!(r * r < config_.radar_residual_gate_sq * variance)) return;
+      ++effective_radar_;
+    } else {
+      // FAST-LIO2's weight: residuals large for the point's range are outliers.
+      const double weight = 1.0 - 0.9 * std::abs(r) / std::sqrt(p_body.norm());
+      if (!(weight > config_.min_point_weight)) return;
+      ++effective_;
+    }
+    Eigen::Matrix<double, 6, 1> h;
+    h.head<3>() = plane.normal;
+    h.tail<3>() = p_body.cross(x.rotation.transpose() * plane.normal);
+    s.noalias() += h * h.transpose() / variance;
+    g.noalias() += h * (r / variance);
+    position_information.noalias() += plane.normal * plane.normal.transpose() / variance;
+  };
+  for (const Eigen::Vector3f& p : downsampler_.points()) {
+    add(p.cast<double>(), config_.max_neighbour_distance_m, config_.plane_tolerance_m, false,
+        nullptr);
+  }
+  for (std::size_t i = 0; i < radar_size_; ++i) {
+    add(radar_points_[i], config_.radar_max_neighbour_distance_m, config_.radar_plane_tolerance_m,
+        true, &radar_covariances_[i]);
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(position_information,
+                                                           Eigen::EigenvaluesOnly);
+  position_information_ = eig.eigenvalues()(0);
+}
+
+void LioFilter::iterate_update() noexcept {
+  const NavState prior = x_;
+  const ErrorCovariance prior_p = p_;
+  const Eigen::LDLT<ErrorCovariance> prior_ldlt(prior_p);
+  const ErrorCovariance prior_inverse = prior_ldlt.solve(ErrorCovariance::Identity());
+  NavState x = prior;
+  ErrorCovariance m = prior_p;
+  ErrorCovariance s_full = ErrorCovariance::Zero();
+  Eigen::Matrix<double, 6, 6> s;
+  Eigen::Matrix<double, 6, 1> g;
+  int iterations = 0;
+  bool rejected = false;
+  for (int it = 0; it < config_.max_iterations; ++it) {
+    ++iterations;
+    accumulate(x, s, g);
+    if (effective_ + effective_radar_ < config_.min_effective_points) break;
+    s_full.setZero();
+    s_full.topLeftCorner<6, 6>() = s;
+    ErrorVector g_full = ErrorVector::Zero();
+    g_full.head<6>() = g;
+    const Eigen::LDLT<ErrorCovariance> ldlt(prior_inverse + s_full);
+    m = ldlt.solve(ErrorCovariance::Identity());
+    const ErrorVector from_prior = boxminus(x, prior);
+    const ErrorVector dx = -m * g_full - (ErrorCovariance::Identity() - m * s_full) * from_prior;
+    if (!dx.allFinite() || dx.norm() > config_.max_update_step) {
+      rejected = true;
+      break;
+    }
+    x = boxplus(x, dx);
+    if (dx.norm() < config_.convergence) break;
+  }
+  out_.iterations = iterations;
+  if (rejected) {
+    out_.status |= kLioUpdateRejected;
+    return;  // x_ and p_ stay the prior
+  }
+  if (effective_ + effective_radar_ < config_.min_effective_points) {
+    out_.status |= kLioFewPoints;
+    return;
+  }
+  x_ = x;
+  x_.rotation = Eigen::Quaterniond(x_.rotation).normalized().toRotationMatrix();
+  p_ = (ErrorCovariance::Identity() - m * s_full) * prior_p;
+  p_ = 0.5 * (p_ + p_.transpose());
+  if (position_information_ < config_.degenerate_information) out_.status |= kLioDegenerate;
+}
+
+void LioFilter::update_map() noexcept {
+  const std::span<const Eigen::Vector3f> points = downsampler_.points();
+  const Eigen::Matrix3f r = x_.rotation.cast<float>();
+  const Eigen::Vector3f t = x_.position.cast<float>();
+  for (std::size_t i = 0; i < points.size(); ++i) world_points_[i] = r * points[i] + t;
+  out_.map_insert = map_.insert({world_points_.get(), points.size()});
+  if (out_.map_insert.rejected_map_full > 0) out_.status |= kLioMapRefused;
+  map_.evict_far_from(t);
+}
+
+const LioOutput& LioFilter::process_scan(const FusionInput& input) noexcept {
+  out_ = LioOutput{};
+  out_.time_ns = input.end_ns;
+  out_.sequence = input.sequence;
+  out_.mode = input.mode;
+  out_.status = pending_status_;
+  pending_status_ = 0;
+  out_.velocity_updates = velocity_updates_;
+  velocity_updates_ = 0;
+  if (!imu_since_scan_) out_.status |= kLioNoImu;
+  imu_since_scan_ = false;
+  if (!initialized_) {
+    out_.status |= kLioInitializing;
+    return out_;
+  }
+  if (input.end_ns < time_ns_) {
+    // Older than what the filter has already integrated: the pose there is history.
+    out_.status |= kLioTimeJump;
+    fill_output(input);
+    return out_;
+  }
+  propagate_to(input.end_ns, gyro_of(last_imu_), accel_of(last_imu_));
+  if (!initialized_) {  // went non-finite on the way
+    out_.status |= kLioReinitialized;
+    return out_;
+  }
+  deskew(input);
+  out_.lidar_points = static_cast<std::uint32_t>(deskewed_size_);
+  downsampler_.downsample({deskewed_.get(), deskewed_size_});
+  out_.downsampled_points = static_cast<std::uint32_t>(downsampler_.points().size());
+
+  const bool lidar_used = input.mode != FusionMode::kRadar && out_.downsampled_points > 0;
+  if (map_.point_count() == 0) {
+    // The first scan makes the map; there is nothing to register against.
+    if (lidar_used) update_map();
+  } else {
+    iterate_update();
+    if (lidar_used && !(out_.status & kLioUpdateRejected)) update_map();
+  }
+  check_finite();
+  if (!initialized_) {
+    out_.status |= kLioReinitialized;
+    return out_;
+  }
+  record_pose();
+  fill_output(input);
+  return out_;
+}
+
+void LioFilter::fill_output(const FusionInput& input) noexcept {
+  out_.valid = true;
+  out_.time_ns = input.end_ns;
+  out_.position = x_.position;
+  out_.orientation = Eigen::Quaterniond(x_.rotation);
+  out_.pose_covariance.topLeftCorner<3, 3>() = p_.block<3, 3>(kErrPosition, kErrPosition);
+  out_.pose_covariance.topRightCorner<3, 3>() = p_.block<3, 3>(kErrPosition, kErrRotation);
+  out_.pose_covariance.bottomLeftCorner<3, 3>() = p_.block<3, 3>(kErrRotation, kErrPosition);
+  out_.pose_covariance.bottomRightCorner<3, 3>() = p_.block<3, 3>(kErrRotation, kErrRotation);
+  const Eigen::Matrix3d rt = x_.rotation.transpose();
+  out_.body_velocity = rt * x_.velocity;
+  out_.body_angular_rate = gyro_of(last_imu_) - x_.gyro_bias;
+  out_.twist_covariance.topLeftCorner<3, 3>() =
+      rt * p_.block<3, 3>(kErrVelocity, kErrVelocity) * x_.rotation;
+  const double gyro_var = config_.imu_noise.gyro_noise * config_.imu_noise.gyro_noise;
+  out_.twist_covariance.bottomRightCorner<3, 3>() =
+      p_.block<3, 3>(kErrGyroBias, kErrGyroBias) + gyro_var * Eigen::Matrix3d::Identity();
+  out_.effective_points = effective_;
+  out_.effective_radar_points = effective_radar_;
+  out_.min_position_information = position_information_;
+  out_.map_points = map_.point_count();
+}
+
+void LioFilter::check_finite() noexcept {
+  if (x_.finite() && p_.allFinite()) return;
+  // Start again from the IMU: the map is kept (it is in the old world frame, which a new start
+  // does not share, so it is cleared by rebuilding from the next scans).
+  initialized_ = false;
+  init_imu_size_ = 0;
+  init_velocity_size_ = 0;
+  x_ = NavState{};
+  p_ = ErrorCovariance::Identity();
+  pending_status_ |= kLioReinitialized;
+}
+
+}  // namespace lrodom::core

@@ -1,0 +1,132 @@
+#pragma once
+// The LiDAR-inertial odometry: an iterated error-state Kalman filter (FAST-LIO2's scheme) over
+// the state of lio_state.hpp, with a fixed-memory voxel map, fed by the input selector.
+//
+// Inputs, in time order (the pipeline orders them): IMU samples (propagation), radar
+// ego-velocities (a velocity measurement at their own time), and one FusionInput per LiDAR
+// scan once the IMU has reached the scan's end. Per scan:
+//   1. propagate to the scan's end;
+//   2. deskew: each LiDAR point moved into the body frame at the scan's end with the pose
+//      propagated to its own firing time (poses kept at IMU rate, interpolated between);
+//      radar points are already at the scan's end;
+//   3. downsample the LiDAR points (0.5 m voxels, centroids);
+//   4. iterate (up to 4 times, until the step is below 1e-3): each point's 5 nearest map
+//      points give a plane and a residual, with the closed-form Jacobian; the update is
+//      dx = -M g - (I - M S)(x - x_prior), M = (P^-1 + S)^-1, S and g the points' information
+//      and gradient;
+//   5. insert the registered LiDAR points into the map and evict the far voxels.
+// The radar's static points (selector modes radar and hybrid) enter step 4 with their own
+// covariance; the radar's ego-velocity enters as v_radar = R_br^T (R^T v + (w - b_g) x l_br)
+// with a chi-square gate (each switchable: with both off the filter is LiDAR-inertial only).
+//
+// Never allocates after construction; not thread-safe (one core thread owns it).
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstddef>
+#include <memory>
+
+#include "core/common/imu_sample.hpp"
+#include "core/fusion/fusion_input.hpp"
+#include "core/lio/lio_config.hpp"
+#include "core/lio/lio_output.hpp"
+#include "core/lio/lio_state.hpp"
+#include "core/lio/voxel_downsample.hpp"
+#include "core/lio/voxel_map.hpp"
+#include "core/radar/ego_velocity.hpp"
+
+namespace lrodom::core {
+
+class LioFilter {
+ public:
+  // Allocates everything. Throws std::invalid_argument on a bad config.
+  LioFilter(const LioConfig& config, const Eigen::Isometry3d& body_from_lidar,
+            const Eigen::Isometry3d& body_from_radar);
+  LioFilter(const LioFilter&) = delete;
+  LioFilter& operator=(const LioFilter&) = delete;
+
+  void add_imu(const ImuSample& sample) noexcept;
+  // The radar's own velocity (radar frame) measured at time t.
+  void add_radar_velocity(TimeNs t, const EgoVelocity& ego) noexcept;
+  // One scan from the selector. The result stays valid until the next call.
+  const LioOutput& process_scan(const FusionInput& input) noexcept;
+
+  bool initialized() const noexcept { return initialized_; }
+  const NavState& state() const noexcept { return x_; }
+  const ErrorCovariance& covariance() const noexcept { return p_; }
+  const PropagatedPose& propagated() const noexcept { return propagated_; }
+  const VoxelMap& map() const noexcept { return map_; }
+  const LioConfig& config() const noexcept { return config_; }
+
+ private:
+  struct TimedPose {
+    TimeNs time_ns;
+    Eigen::Quaterniond rotation;
+    Eigen::Vector3d position;
+  };
+  void try_initialize() noexcept;
+  void start(const NavState& x, bool moving) noexcept;
+  // Propagates from time_ns_ to t holding the rates and forces `gyro`, `accel`.
+  void propagate_to(TimeNs t, const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel) noexcept;
+  void record_pose() noexcept;
+  // The pose at t from the history (interpolated; held past its ends).
+  void pose_at(TimeNs t, Eigen::Quaterniond& rotation, Eigen::Vector3d& position) const noexcept;
+  void deskew(const FusionInput& input) noexcept;
+  // One pass over the points at state x: accumulates the information S and gradient g of the
+  // position and rotation blocks.
+  void accumulate(const NavState& x, Eigen::Matrix<double, 6, 6>& s,
+                  Eigen::Matrix<double, 6, 1>& g) noexcept;
+  void iterate_update() noexcept;
+  void update_map() noexcept;
+  void fill_output(const FusionInput& input) noexcept;
+  void check_finite() noexcept;
+
+  LioConfig config_;
+  Eigen::Isometry3d body_from_lidar_;
+  Eigen::Isometry3d body_from_radar_;
+  Eigen::Matrix3d radar_rotation_;   // R_br
+  Eigen::Vector3d radar_lever_arm_;  // l_br, the radar's origin in the body frame
+
+  NavState x_;
+  ErrorCovariance p_ = ErrorCovariance::Identity();
+  TimeNs time_ns_ = 0;
+  bool initialized_ = false;
+  bool have_imu_ = false;
+  ImuSample last_imu_{};
+  std::uint32_t pending_status_ = 0;  // status bits since the last scan
+  std::uint32_t velocity_updates_ = 0;
+  bool imu_since_scan_ = false;
+
+  // Before initialisation: the recent IMU samples and radar body velocities.
+  std::unique_ptr<ImuSample[]> init_imu_;
+  std::size_t init_imu_size_ = 0;
+  std::size_t init_imu_capacity_ = 0;
+  std::unique_ptr<BodyVelocitySample[]> init_velocity_;
+  std::size_t init_velocity_size_ = 0;
+  static constexpr std::size_t kInitVelocities = 128;
+
+  // IMU-rate poses (a ring), for deskew.
+  std::unique_ptr<TimedPose[]> history_;
+  std::size_t history_start_ = 0;
+  std::size_t history_size_ = 0;
+
+  // This scan's points in the body frame at its end.
+  std::unique_ptr<LidarPoint[]> deskewed_;
+  std::size_t deskewed_size_ = 0;
+  std::unique_ptr<Eigen::Vector3d[]> radar_points_;
+  std::unique_ptr<Eigen::Matrix3d[]> radar_covariances_;
+  std::size_t radar_size_ = 0;
+  VoxelDownsampler downsampler_;
+  VoxelMap map_;
+  std::unique_ptr<Eigen::Vector3f[]> world_points_;  // the registered points, for insertion
+  std::unique_ptr<MapNeighbour[]> neighbours_;
+  std::unique_ptr<Eigen::Vector3f[]> neighbour_points_;
+
+  LioOutput out_;
+  PropagatedPose propagated_;
+  std::uint32_t effective_ = 0;
+  std::uint32_t effective_radar_ = 0;
+  double position_information_ = 0.0;
+};
+
+}  // namespace lrodom::core

@@ -1,0 +1,5 @@
+add_library(lrodom_core_pipeline STATIC odometry_pipeline.cpp)
+target_include_directories(lrodom_core_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(lrodom_core_pipeline PUBLIC lrodom_core_lio lrodom_core_fusion
+                                                  lrodom_core_radar)
+lrodom_target_warnings(lrodom_core_pipeline)

@@ -1,0 +1,169 @@
+#include "core/pipeline/odometry_pipeline.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+#include "core/fusion/body_motion.hpp"
+
+namespace lrodom::core {
+namespace {
+
+SelectorConfig selector_config(const PipelineConfig& c) {
+  SelectorConfig s = c.selector;
+  if (c.method == OdometryMethod::kRadar) s.use_lidar = false;
+  return s;
+}
+
+LioConfig lio_config(const PipelineConfig& c) {
+  LioConfig l = c.lio;
+  if (c.method == OdometryMethod::kLidar) {
+    l.use_radar_points = false;
+    l.use_radar_velocity = false;
+  }
+  return l;
+}
+
+std::size_t imu_capacity(const PipelineConfig& c) {
+  if (c.imu_buffer < 16) {
+    throw std::invalid_argument("pipeline.imu_buffer: " + std::to_string(c.imu_buffer) +
+                                " must be >= 16");
+  }
+  return c.imu_buffer;
+}
+
+}  // namespace
+
+OdometryPipeline::OdometryPipeline(const PipelineConfig& config,
+                                   const Eigen::Isometry3d& body_from_lidar,
+                                   const Eigen::Isometry3d& body_from_radar)
+    : config_(config),
+      body_from_lidar_(body_from_lidar),
+      body_from_radar_(body_from_radar),
+      estimator_(config.ego_velocity),
+      selector_(selector_config(config), body_from_lidar, body_from_radar),
+      filter_(lio_config(config), body_from_lidar, body_from_radar),
+      lidar_input_(std::make_unique<FusionInput>(config.selector.max_lidar_points, 1)),
+      imu_(std::make_unique<ImuSample[]>(imu_capacity(config))) {}
+
+void OdometryPipeline::add_imu(const ImuSample& sample) noexcept {
+  ++stats_.imu_samples;
+  if ((imu_size_ > 0 && sample.time_ns <= imu_[imu_size_ - 1].time_ns) ||
+      (imu_fed_ > 0 && sample.time_ns <= last_imu_fed_ns_)) {
+    ++stats_.late_imu;
+    return;
+  }
+  if (imu_size_ == config_.imu_buffer) {
+    // Drop the older half, fed to the filter first if it has not been; the selector's motion
+    // reads only the last few hundred milliseconds.
+    const std::size_t drop = config_.imu_buffer / 2;
+    feed_until(imu_[drop - 1].time_ns);
+    std::copy(imu_.get() + drop, imu_.get() + imu_size_, imu_.get());
+    imu_size_ -= drop;
+    imu_fed_ = imu_fed_ > drop ? imu_fed_ - drop : 0;
+  }
+  imu_[imu_size_++] = sample;
+  feed_until(sample.time_ns - config_.feed_lag_ns);
+}
+
+void OdometryPipeline::add_radar(const RadarScan& scan) noexcept {
+  ++stats_.radar_cycles;
+  if (radar_count_ > 0 && scan.time_ns <= last_radar_ns_) {
+    ++stats_.late_radar;
+    return;
+  }
+  last_radar_ns_ = scan.time_ns;
+  RadarCycle& c = radar_[radar_next_];
+  c.scan = scan;
+  c.ego = estimator_.estimate(c.scan, c.split);
+  c.fed = false;
+  radar_next_ = (radar_next_ + 1) % kRadarCycles;
+  radar_count_ = std::min(radar_count_ + 1, kRadarCycles);
+}
+
+void OdometryPipeline::feed_until(TimeNs t) noexcept {
+  // Merge the two streams by time: radar cycles not yet fed, oldest first, between IMU samples.
+  for (;;) {
+    RadarCycle* next_radar = nullptr;
+    for (std::size_t k = 0; k < radar_count_; ++k) {
+      RadarCycle& c = radar_[(radar_next_ + kRadarCycles - radar_count_ + k) % kRadarCycles];
+      if (!c.fed && c.scan.time_ns <= t) {
+        next_radar = &c;
+        break;
+      }
+    }
+    const bool imu_due = imu_fed_ < imu_size_ && imu_[imu_fed_].time_ns <= t;
+    if (!imu_due && next_radar == nullptr) return;
+    if (imu_due && (next_radar == nullptr || imu_[imu_fed_].time_ns <= next_radar->scan.time_ns)) {
+      filter_.add_imu(imu_[imu_fed_]);
+      last_imu_fed_ns_ = imu_[imu_fed_].time_ns;
+      ++imu_fed_;
+    } else {
+      if (config_.method != OdometryMethod::kLidar) {
+        filter_.add_radar_velocity(next_radar->scan.time_ns, next_radar->ego);
+      }
+      next_radar->fed = true;
+    }
+  }
+}
+
+const OdometryPipeline::RadarCycle* OdometryPipeline::radar_at(TimeNs t) const noexcept {
+  const RadarCycle* best = nullptr;
+  for (std::size_t k = 0; k < radar_count_; ++k) {
+    const RadarCycle& c = radar_[k];
+    if (c.scan.time_ns <= t && (best == nullptr || c.scan.time_ns > best->scan.time_ns)) best = &c;
+  }
+  return best;
+}
+
+void OdometryPipeline::lidar_only_input(const LidarScan& scan) noexcept {
+  FusionInput& in = *lidar_input_;
+  in.clear();
+  in.start_ns = scan.start_ns;
+  in.end_ns = scan.end_ns;
+  in.sequence = scan.sequence;
+  in.mode = FusionMode::kLidar;
+  FusionPoint fp;
+  fp.source = PointSource::kLidar;
+  fp.covariance.setZero();
+  for (const LidarPoint& p : scan.points()) {
+    fp.position = Eigen::Vector3f{p.x, p.y, p.z};
+    fp.intensity = p.intensity;
+    fp.time_offset_ns = static_cast<std::int32_t>(
+        std::min<std::uint32_t>(p.time_offset_ns, std::numeric_limits<std::int32_t>::max()));
+    if (!in.push(fp)) break;
+  }
+  input_ = &in;
+}
+
+const LioOutput& OdometryPipeline::add_lidar(const LidarScan& scan) noexcept {
+  ++stats_.scans;
+  feed_until(scan.end_ns);
+  const RadarCycle* radar =
+      config_.method == OdometryMethod::kLidar ? nullptr : radar_at(scan.end_ns);
+  if (radar == nullptr) {
+    if (config_.method != OdometryMethod::kLidar) ++stats_.scans_without_radar;
+    lidar_only_input(scan);
+    return filter_.process_scan(*input_);
+  }
+  const std::span<const ImuSample> imu{imu_.get(), imu_size_};
+  const Eigen::Vector3d rate = angular_rate_at(imu, radar->scan.time_ns);
+  const Eigen::Vector3d body_velocity =
+      radar->ego.valid() ? body_velocity_from_radar(radar->ego.velocity, body_from_radar_, rate)
+                         : Eigen::Vector3d::Zero();
+  const Eigen::Isometry3d motion =
+      body_motion_between(imu, radar->scan.time_ns, scan.end_ns, body_velocity);
+  std::size_t earlier = 0;
+  for (std::size_t k = 0; k < radar_count_; ++k) {
+    const RadarCycle& c = radar_[k];
+    if (&c == radar || c.scan.time_ns >= radar->scan.time_ns || !c.ego.valid()) continue;
+    earlier_[earlier++] =
+        EarlierRadarCycle{&c.scan, &c.ego, &c.split,
+                          body_motion_between(imu, c.scan.time_ns, scan.end_ns, body_velocity)};
+  }
+  input_ = &selector_.select(scan, radar->scan, radar->ego, radar->split, motion,
+                             {earlier_.data(), earlier});
+  return filter_.process_scan(*input_);
+}
+
+}  // namespace lrodom::core

@@ -1,0 +1,116 @@
+#pragma once
+// One step per LiDAR scan, in the core thread: time-ordered inputs in, the radar's
+// ego-velocity, the input selector and the odometry, a pose out.
+//
+// Inputs arrive per stream in time order (IMU samples, radar cycles, LiDAR scans), the streams
+// interleaved as they come. The caller hands a LiDAR scan over only once the IMU has reached
+// the scan's end (the watermark of DESIGN.md); the pipeline then feeds the filter, in time
+// order, every IMU sample and radar velocity up to the scan's end, and keeps the later ones
+// for the next scan. So a replay gives the same output whatever the interleaving. Without
+// LiDAR scans (a dead or deleted LiDAR) the inputs go to the filter feed_lag_ns behind the IMU.
+//
+// Methods (what `lrodom-bench lio --method` compares):
+//   kFusion: the whole pipeline (selector, radar points, radar velocity);
+//   kLidar:  LiDAR and IMU only (no radar at all: every LiDAR point, no dynamic removal);
+//   kRadar:  radar and IMU only (the radar's static points and velocity; the LiDAR unused).
+
+#include <Eigen/Geometry>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+
+#include "core/common/imu_sample.hpp"
+#include "core/common/lidar_scan.hpp"
+#include "core/common/radar_scan.hpp"
+#include "core/fusion/fusion_input.hpp"
+#include "core/fusion/input_selector.hpp"
+#include "core/fusion/selector_config.hpp"
+#include "core/lio/lio_config.hpp"
+#include "core/lio/lio_filter.hpp"
+#include "core/radar/ego_velocity.hpp"
+#include "core/radar/ego_velocity_config.hpp"
+
+namespace lrodom::core {
+
+enum class OdometryMethod : std::uint8_t { kFusion, kLidar, kRadar };
+
+struct PipelineConfig {
+  OdometryMethod method = OdometryMethod::kFusion;
+  EgoVelocityConfig ego_velocity;
+  SelectorConfig selector;
+  LioConfig lio;
+  std::size_t imu_buffer = 2048;  // IMU samples kept (about 10 s at 200 Hz)
+  // IMU samples and radar cycles this much older than the newest IMU sample go to the filter
+  // without waiting for a LiDAR scan, so the IMU-rate pose keeps up when the LiDAR is silent.
+  // A scan that then arrives with an end before what was fed is reported (kLioTimeJump) and
+  // not used; the driver hands a scan over within tens of milliseconds of its end.
+  TimeNs feed_lag_ns = 300'000'000;
+};
+
+struct PipelineStats {
+  std::uint64_t scans = 0;
+  std::uint64_t radar_cycles = 0;
+  std::uint64_t imu_samples = 0;
+  std::uint64_t late_imu = 0;             // older than the last sample fed to the filter: dropped
+  std::uint64_t late_radar = 0;           // older than the last cycle fed: dropped
+  std::uint64_t scans_without_radar = 0;  // kFusion/kRadar with no radar cycle yet: LiDAR only
+};
+
+class OdometryPipeline {
+ public:
+  static constexpr std::size_t kRadarCycles = InputSelector::kMaxEarlierCycles + 1;
+
+  // Throws std::invalid_argument on a bad config.
+  OdometryPipeline(const PipelineConfig& config, const Eigen::Isometry3d& body_from_lidar,
+                   const Eigen::Isometry3d& body_from_radar);
+  OdometryPipeline(const OdometryPipeline&) = delete;
+  OdometryPipeline& operator=(const OdometryPipeline&) = delete;
+
+  void add_imu(const ImuSample& sample) noexcept;
+  // Estimates the cycle's ego-velocity now (it depends on the cycle alone).
+  void add_radar(const RadarScan& scan) noexcept;
+  // One scan; the IMU must have reached scan.end_ns. The result stays valid until the next call.
+  const LioOutput& add_lidar(const LidarScan& scan) noexcept;
+
+  const LioFilter& filter() const noexcept { return filter_; }
+  const FusionInput& last_input() const noexcept { return *input_; }
+  const PipelineStats& stats() const noexcept { return stats_; }
+
+ private:
+  struct RadarCycle {
+    RadarScan scan;
+    EgoVelocity ego;
+    RadarSplit split;
+    bool fed = false;  // its velocity has gone to the filter
+  };
+  // Feeds the filter, in time order, the IMU samples and radar velocities up to t.
+  void feed_until(TimeNs t) noexcept;
+  // The newest radar cycle measured at or before t, or null.
+  const RadarCycle* radar_at(TimeNs t) const noexcept;
+  void lidar_only_input(const LidarScan& scan) noexcept;
+
+  PipelineConfig config_;
+  Eigen::Isometry3d body_from_lidar_;
+  Eigen::Isometry3d body_from_radar_;
+  EgoVelocityEstimator estimator_;
+  InputSelector selector_;
+  LioFilter filter_;
+  std::unique_ptr<FusionInput> lidar_input_;  // kLidar's own input
+  const FusionInput* input_ = nullptr;        // the last scan's, the selector's or kLidar's
+
+  std::unique_ptr<ImuSample[]> imu_;
+  std::size_t imu_size_ = 0;
+  std::size_t imu_fed_ = 0;  // samples [0, imu_fed_) have gone to the filter
+  TimeNs last_imu_fed_ns_ = 0;
+
+  std::array<RadarCycle, kRadarCycles> radar_{};
+  std::size_t radar_next_ = 0;  // ring: the slot the next cycle goes into
+  std::size_t radar_count_ = 0;
+  TimeNs last_radar_ns_ = 0;
+  std::array<EarlierRadarCycle, InputSelector::kMaxEarlierCycles> earlier_{};
+
+  PipelineStats stats_;
+};
+
+}  // namespace lrodom::core

@@ -1,0 +1,185 @@
+// The odometry filter on hand-built inputs: initialisation from a still IMU, registration of a
+// known displacement in a box room, the degenerate case of a bare floor, the radar velocity's
+// gate, and bad inputs (gaps, samples out of order, non-finite values) never giving a NaN pose.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "core/lio/lio_filter.hpp"
+
+namespace {
+
+using namespace lrodom::core;
+
+constexpr TimeNs kStep = 5'000'000;  // 200 Hz
+
+ImuSample still_sample(TimeNs t) {
+  ImuSample s;
+  s.time_ns = t;
+  s.accel_mps2 = {0.0, 0.0, 9.81};
+  return s;
+}
+
+// A 20 m x 20 m room seen from its middle, 1 m above its floor: floor and four walls 3 m high,
+// points every 0.25 m, shifted by -offset (the sensor moved by +offset). Every point fired at
+// the scan's start (no motion to deskew).
+void room_scan(FusionInput& in, const Eigen::Vector3f& offset, bool floor_only, TimeNs start,
+               TimeNs end) {
+  in.clear();
+  in.start_ns = start;
+  in.end_ns = end;
+  in.mode = FusionMode::kLidar;
+  FusionPoint fp;
+  fp.source = PointSource::kLidar;
+  fp.covariance.setZero();
+  fp.intensity = 10.0f;
+  fp.time_offset_ns = 0;
+  const auto add = [&](float x, float y, float z) {
+    fp.position = Eigen::Vector3f{x, y, z} - offset;
+    in.push(fp);
+  };
+  for (int i = -36; i <= 36; ++i) {
+    for (int j = -36; j <= 36; ++j) {
+      add(0.25f * static_cast<float>(i), 0.25f * static_cast<float>(j), -1.0f);
+    }
+  }
+  if (floor_only) return;
+  for (int i = -40; i <= 40; ++i) {
+    for (int k = 0; k <= 12; ++k) {
+      const float u = 0.25f * static_cast<float>(i);
+      const float z = -1.0f + 0.25f * static_cast<float>(k);
+      add(10.0f, u, z);
+      add(-10.0f, u, z);
+      add(u, 10.0f, z);
+      add(u, -10.0f, z);
+    }
+  }
+}
+
+struct Rig {
+  explicit Rig(const LioConfig& config = {})
+      : filter(config, Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()) {}
+  LioFilter filter;
+  FusionInput input{40000, 1};
+  TimeNs t = 0;
+  void imu_until(TimeNs end) {
+    for (; t <= end; t += kStep) filter.add_imu(still_sample(t));
+  }
+};
+
+TEST(LioFilter, InitialisesFromAStillSecondAndReportsBeforeThat) {
+  Rig rig;
+  rig.imu_until(500'000'000);
+  room_scan(rig.input, Eigen::Vector3f::Zero(), false, 400'000'000, 500'000'000);
+  const LioOutput& early = rig.filter.process_scan(rig.input);
+  EXPECT_FALSE(early.valid);
+  EXPECT_TRUE(early.status & kLioInitializing);
+  rig.imu_until(1'100'000'000);
+  ASSERT_TRUE(rig.filter.initialized());
+  room_scan(rig.input, Eigen::Vector3f::Zero(), false, 1'000'000'000, 1'100'000'000);
+  const LioOutput& first = rig.filter.process_scan(rig.input);
+  EXPECT_TRUE(first.valid);
+  EXPECT_EQ(first.status, 0u);
+  EXPECT_GT(first.map_points, 1000u);
+  EXPECT_LT(first.position.norm(), 1e-6);
+}
+
+TEST(LioFilter, RegistersAKnownDisplacement) {
+  // The IMU says still and the room says the sensor moved 8 cm along x and 3 cm along y. With
+  // the default still start (velocity sigma 0.01 m/s) the prior would rightly hold the position
+  // back; here the start admits a creeping vehicle, so the room decides.
+  LioConfig config;
+  config.init_still_velocity_sigma = 1.0;
+  Rig rig(config);
+  rig.imu_until(1'100'000'000);
+  room_scan(rig.input, Eigen::Vector3f::Zero(), false, 1'000'000'000, 1'100'000'000);
+  rig.filter.process_scan(rig.input);
+  rig.imu_until(1'200'000'000);
+  room_scan(rig.input, Eigen::Vector3f{0.08f, 0.03f, 0.0f}, false, 1'100'000'000, 1'200'000'000);
+  const LioOutput& out = rig.filter.process_scan(rig.input);
+  EXPECT_TRUE(out.valid);
+  EXPECT_NEAR(out.position.x(), 0.08, 0.005);
+  EXPECT_NEAR(out.position.y(), 0.03, 0.005);
+  EXPECT_NEAR(out.position.z(), 0.0, 0.005);
+  EXPECT_GT(out.effective_points, 1000u);
+  EXPECT_GE(out.iterations, 2);
+  EXPECT_FALSE(out.status & kLioDegenerate);
+}
+
+TEST(LioFilter, ABareFloorIsDegenerate) {
+  Rig rig;
+  rig.imu_until(1'100'000'000);
+  room_scan(rig.input, Eigen::Vector3f::Zero(), true, 1'000'000'000, 1'100'000'000);
+  rig.filter.process_scan(rig.input);
+  rig.imu_until(1'200'000'000);
+  room_scan(rig.input, Eigen::Vector3f::Zero(), true, 1'100'000'000, 1'200'000'000);
+  const LioOutput& out = rig.filter.process_scan(rig.input);
+  EXPECT_TRUE(out.valid);
+  EXPECT_TRUE(out.status & kLioDegenerate);
+  EXPECT_LT(out.min_position_information, 1.0);  // nothing along x and y
+  EXPECT_LT(out.position.norm(), 0.01);
+}
+
+TEST(LioFilter, RadarVelocityIsUsedAndItsOutliersGated) {
+  Rig rig;
+  rig.imu_until(1'100'000'000);
+  const double before = rig.filter.covariance()(kErrVelocity, kErrVelocity);
+  EgoVelocity zero;
+  zero.status = EgoVelocityStatus::kValid;
+  zero.covariance = Eigen::Matrix3d::Identity() * 1e-4;
+  rig.filter.add_radar_velocity(rig.t, zero);
+  EXPECT_LT(rig.filter.covariance()(kErrVelocity, kErrVelocity), before);
+  EgoVelocity fast = zero;
+  fast.velocity = {5.0, 0.0, 0.0};
+  rig.filter.add_radar_velocity(rig.t, fast);
+  EXPECT_LT(rig.filter.state().velocity.norm(), 1e-3);
+  room_scan(rig.input, Eigen::Vector3f::Zero(), false, rig.t - 100'000'000, rig.t);
+  const LioOutput& out = rig.filter.process_scan(rig.input);
+  EXPECT_TRUE(out.status & kLioVelocityRejected);
+  EXPECT_EQ(out.velocity_updates, 1u);
+}
+
+TEST(LioFilter, BadImuInputIsReportedAndNeverPoisonsThePose) {
+  Rig rig;
+  rig.imu_until(1'100'000'000);
+  ImuSample nan = still_sample(rig.t);
+  nan.gyro_radps[0] = std::numeric_limits<double>::quiet_NaN();
+  rig.filter.add_imu(nan);
+  rig.filter.add_imu(still_sample(rig.t - 20 * kStep));  // older than the last
+  rig.t += 40 * kStep;                                   // a 0.2 s gap
+  rig.imu_until(rig.t);
+  room_scan(rig.input, Eigen::Vector3f::Zero(), false, rig.t - 100'000'000, rig.t - kStep);
+  const LioOutput& out = rig.filter.process_scan(rig.input);
+  EXPECT_TRUE(out.valid);
+  EXPECT_TRUE(out.status & kLioTimeJump);
+  EXPECT_TRUE(out.status & kLioImuGap);
+  EXPECT_TRUE(out.position.allFinite());
+  EXPECT_TRUE(rig.filter.state().finite());
+  // A scan older than the filter's time is reported and not used.
+  room_scan(rig.input, Eigen::Vector3f::Zero(), false, 0, 50'000'000);
+  const LioOutput& old = rig.filter.process_scan(rig.input);
+  EXPECT_TRUE(old.status & kLioTimeJump);
+  EXPECT_TRUE(old.position.allFinite());
+}
+
+TEST(LioFilter, ScanWithoutPointsPropagatesOnTheImu) {
+  Rig rig;
+  rig.imu_until(1'100'000'000);
+  room_scan(rig.input, Eigen::Vector3f::Zero(), false, 1'000'000'000, 1'100'000'000);
+  rig.filter.process_scan(rig.input);
+  rig.imu_until(1'200'000'000);
+  rig.input.clear();
+  rig.input.start_ns = 1'100'000'000;
+  rig.input.end_ns = 1'200'000'000;
+  rig.input.mode = FusionMode::kRadar;
+  const LioOutput& out = rig.filter.process_scan(rig.input);
+  EXPECT_TRUE(out.valid);
+  EXPECT_TRUE(out.status & kLioFewPoints);
+  EXPECT_EQ(out.mode, FusionMode::kRadar);
+  EXPECT_LT(out.position.norm(), 1e-3);
+}
+
+}  // namespace

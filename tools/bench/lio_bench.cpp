@@ -1,0 +1,182 @@
+#include "tools/bench/lio_bench.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+#include "tools/bench/sensor_replay.hpp"
+#include "tools/bench/sim_cache.hpp"
+#include "tools/eval/tum_trajectory.hpp"
+
+namespace lrodom::bench {
+namespace {
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+// Scans before this are warm-up for the allocation count (buffers the map grows into are
+// allocated up front, but the first scans initialise and build the map).
+constexpr std::size_t kWarmupScans = 10;
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return kNan;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+}
+
+std::string json_number(double v) {
+  if (!std::isfinite(v)) return "null";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", v);
+  return text;
+}
+
+}  // namespace
+
+const char* method_name(core::OdometryMethod method) {
+  switch (method) {
+    case core::OdometryMethod::kLidar:
+      return "lidar";
+    case core::OdometryMethod::kRadar:
+      return "radar";
+    case core::OdometryMethod::kFusion:
+      break;
+  }
+  return "fusion";
+}
+
+LioFigures run_lio_bench(const LioBenchOptions& options, const AllocationCounter& allocations) {
+  const SimulatedRun run = simulate_or_reuse(options.scenario, options.seed, options.no_cache);
+  core::PipelineConfig config;
+  config.method = options.method;
+  LioFigures f = evaluate_lio(*run.scenario, run.dir, config, options.tum_out, allocations);
+  f.reused_run = run.reused;
+  return f;
+}
+
+LioFigures evaluate_lio(const sim::Scenario& s, const std::string& dir,
+                        const core::PipelineConfig& config, const std::string& tum_out,
+                        const AllocationCounter& allocations) {
+  LioFigures f;
+  f.scenario = s.name;
+  f.seed = s.seed;
+  f.method = config.method;
+
+  ReplayConfig replay_config;
+  replay_config.lidar.model = core::LidarModel::kVlp16;
+  replay_config.lidar_port = s.lidar.data_destination.port;
+  replay_config.can_interface = s.can_interface;
+  replay_config.radar.base_id = s.radar.config.base_id;
+  replay_config.radar.latency_ns = s.radar.config.frame_ready_delay_ns;
+  replay_config.imu.latency_ns = s.imu.frame_ready_delay_ns;
+  SensorReplay replay(dir + "/lidar.pcap", dir + "/can.log", replay_config);
+
+  const auto pipeline = std::make_unique<core::OdometryPipeline>(config, s.lidar.body_from_lidar,
+                                                                 s.radar.config.radar_in_body);
+  eval::Trajectory estimate;
+  std::vector<double> times_ms;
+  std::uint64_t counted_allocations = 0;
+  std::size_t counted_scans = 0;
+
+  // IMU samples and radar cycles go to the pipeline as the log is read; add_lidar, timed, feeds
+  // them to the filter up to the scan's end. The radar's ego-velocity runs in add_radar, outside
+  // the timing (about 12 us per cycle, two cycles per scan).
+  replay.on_radar([&](const core::RadarScan& r) { pipeline->add_radar(r); });
+  replay.on_imu([&](const core::ImuSample& sample) { pipeline->add_imu(sample); });
+  while (const core::LidarScan* scan = replay.next()) {
+    if (scan->partial) continue;
+    const std::uint64_t before = allocations ? allocations() : 0;
+    const auto start = std::chrono::steady_clock::now();
+    const core::LioOutput& out = pipeline->add_lidar(*scan);
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (allocations && f.scans >= kWarmupScans) {
+      counted_allocations += allocations() - before;
+      ++counted_scans;
+    }
+    ++f.scans;
+    f.scans_lidar += out.mode == core::FusionMode::kLidar;
+    f.scans_radar += out.mode == core::FusionMode::kRadar;
+    f.scans_hybrid += out.mode == core::FusionMode::kHybrid;
+    f.scans_initializing += (out.status & core::kLioInitializing) != 0;
+    f.scans_few_points += (out.status & core::kLioFewPoints) != 0;
+    f.scans_rejected += (out.status & core::kLioUpdateRejected) != 0;
+    f.scans_degenerate += (out.status & core::kLioDegenerate) != 0;
+    if (!out.valid) continue;
+    times_ms.push_back(ms);
+    estimate.push_back({s.lidar.sim.clock.to_true(out.time_ns), out.position, out.orientation});
+  }
+  f.median_ms_per_scan = quantile(times_ms, 0.5);
+  f.p99_ms_per_scan = quantile(times_ms, 0.99);
+  f.max_ms_per_scan = times_ms.empty() ? kNan : *std::max_element(times_ms.begin(), times_ms.end());
+  if (allocations && counted_scans > 0) {
+    f.allocations_per_scan =
+        static_cast<double>(counted_allocations) / static_cast<double>(counted_scans);
+  }
+  f.map_points = pipeline->filter().map().point_count();
+
+  if (!tum_out.empty()) {
+    std::ofstream out(tum_out);
+    if (!out) throw std::runtime_error(tum_out + ": cannot be written");
+    eval::write_tum(out, estimate);
+  }
+  const eval::Trajectory truth = eval::read_tum_file(dir + "/groundtruth.tum");
+  eval::EvalOptions options;
+  options.association.interpolate = true;
+  if (estimate.size() >= eval::kMinPosesToAlign) f.eval = eval::evaluate(truth, estimate, options);
+  return f;
+}
+
+void print_text(const LioFigures& f) {
+  std::printf(
+      "lio on %s (seed %llu, %s run), method %s: %zu scans (%zu LiDAR, %zu radar, %zu hybrid)\n",
+      f.scenario.c_str(), static_cast<unsigned long long>(f.seed),
+      f.reused_run ? "cached" : "fresh", method_name(f.method), f.scans, f.scans_lidar,
+      f.scans_radar, f.scans_hybrid);
+  std::printf(
+      "status: %zu initialising, %zu with too few points, %zu updates rejected, %zu degenerate; "
+      "map %zu points\n",
+      f.scans_initializing, f.scans_few_points, f.scans_rejected, f.scans_degenerate, f.map_points);
+  std::printf("time per scan (one thread): median %.3f ms, p99 %.3f ms, max %.3f ms\n",
+              f.median_ms_per_scan, f.p99_ms_per_scan, f.max_ms_per_scan);
+  if (f.allocations_per_scan >= 0.0) {
+    std::printf("allocations per scan after %zu scans: %.3f\n", kWarmupScans,
+                f.allocations_per_scan);
+  }
+  if (f.eval) {
+    const eval::EvalFigures& e = *f.eval;
+    std::printf(
+        "trajectory (SE(3)-aligned, %zu poses, %.1f m): APE RMSE %.3f m (max %.3f m), RPE %.3f m "
+        "per frame, %.3f m per %.0f m, drift %.2f %%\n",
+        e.matched_poses, e.distance_m, e.ape_translation_m.rmse, e.ape_translation_m.max,
+        e.rpe_1frame_translation_m.rmse, e.rpe_segment_translation_m.rmse, e.options.segment_m,
+        e.drift_percent);
+  }
+}
+
+void print_json(const LioFigures& f) {
+  const double nan = kNan;
+  const eval::EvalFigures* e = f.eval ? &*f.eval : nullptr;
+  std::printf(
+      "{\"scenario\": \"%s\", \"seed\": %llu, \"method\": \"%s\", \"scans\": %zu, "
+      "\"scans_lidar\": %zu, \"scans_radar\": %zu, \"scans_hybrid\": %zu, "
+      "\"scans_few_points\": %zu, \"scans_rejected\": %zu, \"scans_degenerate\": %zu, "
+      "\"median_ms_per_scan\": %s, \"p99_ms_per_scan\": %s, \"allocations_per_scan\": %s, "
+      "\"ape_rmse\": %s, \"ape_max\": %s, \"rpe_rmse_1frame\": %s, \"rpe_rmse_10m\": %s, "
+      "\"drift_percent\": %s, \"matched_poses\": %zu}\n",
+      f.scenario.c_str(), static_cast<unsigned long long>(f.seed), method_name(f.method), f.scans,
+      f.scans_lidar, f.scans_radar, f.scans_hybrid, f.scans_few_points, f.scans_rejected,
+      f.scans_degenerate, json_number(f.median_ms_per_scan).c_str(),
+      json_number(f.p99_ms_per_scan).c_str(),
+      json_number(f.allocations_per_scan >= 0.0 ? f.allocations_per_scan : nan).c_str(),
+      json_number(e ? e->ape_translation_m.rmse : nan).c_str(),
+      json_number(e ? e->ape_translation_m.max : nan).c_str(),
+      json_number(e ? e->rpe_1frame_translation_m.rmse : nan).c_str(),
+      json_number(e ? e->rpe_segment_translation_m.rmse : nan).c_str(),
+      json_number(e ? e->drift_percent : nan).c_str(), e ? e->matched_poses : std::size_t{0});
+}
+
+}  // namespace lrodom::bench
