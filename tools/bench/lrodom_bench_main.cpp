@@ -155,21 +155,21 @@ int run_lio(int argc, char** argv) {
 
 }  // namespace
 
-void* operator new(std::size_t size) {
+[[gnu::noinline]] void* operator new(std::size_t size) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
 void* operator new[](std::size_t size) { return operator new(size); }
-void* operator new(std::size_t size, std::align_val_t al) {
+[[gnu::noinline]] void* operator new(std::size_t size, std::align_val_t al) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
   const auto a = static_cast<std::size_t>(al);
   if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
   throw std::bad_alloc();
 }
 void* operator new[](std::size_t size, std::align_val_t al) { return operator new(size, al); }
-// Not inlined: g++ would otherwise see free() meet a new-expression's pointer and warn
-// (-Wmismatched-new-delete), although these operators new are malloc.
+// Not inlined, new nor delete: g++ would otherwise see free() meet a new-expression's
+// pointer and warn (-Wmismatched-new-delete), although these operators new are malloc.
 [[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
 [[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 [[gnu::noinline]] void operator delete[](void* p) noexcept { std::free(p); }
