@@ -79,6 +79,12 @@ std::optional<InitialState> initialize_from_imu(std::span<const ImuSample> sampl
   };
   const BodyVelocitySample v0 = nearest(t0);
   const BodyVelocitySample v1 = nearest(last);
+  // Both within a radar period or so of the window's ends, or they span another interval than
+  // the mean specific force does.
+  constexpr std::int64_t kMaxEndGapNs = 100'000'000;
+  if (std::llabs(v0.time_ns - t0) > kMaxEndGapNs || std::llabs(v1.time_ns - last) > kMaxEndGapNs) {
+    return std::nullopt;
+  }
   const double span_s = 1e-9 * static_cast<double>(v1.time_ns - v0.time_ns);
   if (span_s < 0.5 * config.init_window_s) return std::nullopt;
   const Eigen::Vector3d mean_velocity = 0.5 * (v0.velocity + v1.velocity);

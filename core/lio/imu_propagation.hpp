@@ -13,8 +13,10 @@ namespace lrodom::core {
 
 // Continuous-time noise densities. Defaults: the simulator's Xsens-class IMU (gyro 0.007
 // deg/s/sqrt(Hz), accelerometer 60 ug/sqrt(Hz)) inflated about tenfold, since vibration, the
-// mid-point model and the deskew's interpolation add to the sensor's own noise; bias walks that
-// let the biases drift by their stability (8 deg/h, 10 ug) within a minute or so.
+// mid-point model and the deskew's interpolation add to the sensor's own noise. The bias walks
+// are looser than the sensor's stability (8 deg/h, 10 ug): over a minute they let the gyro bias
+// wander by about 16 deg/h and the accelerometer's by about 80 ug, so the filter follows a bias
+// that the initial still window got wrong.
 struct ImuNoise {
   double gyro_noise = 1.2e-3;     // rad/s/sqrt(Hz)
   double accel_noise = 6e-3;      // m/s^2/sqrt(Hz)

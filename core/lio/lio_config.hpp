@@ -19,6 +19,10 @@ struct LioConfig {
 
   // Iterated update: FAST-LIO2's 4 iterations, stopping when the step is below 1e-3.
   int max_iterations = 4;
+  // Converged on planes searched where the state has since moved by less than this: no second
+  // search (a tenth of the 0.5 m map spacing; 5 mrad moves a point at 10 m by 5 cm).
+  double research_distance_m = 0.05;
+  double research_angle_rad = 0.005;
   double convergence = 1e-3;
   // Point-to-plane: 5 neighbours, the farthest within sqrt(5) m, every neighbour within 0.1 m of
   // the fitted plane; FAST-LIO2's weight s = 1 - 0.9 |r| / sqrt(|p_body|) must exceed 0.9.
@@ -46,11 +50,14 @@ struct LioConfig {
   double radar_velocity_gate_sq = 11.34;  // chi-square, 3 degrees of freedom, 0.99
 
   // Robustness.
-  double max_imu_gap_s = 0.05;   // a longer gap between samples is reported
-  double max_update_step = 1.0;  // a larger correction (norm of the error step) is rejected
+  double max_imu_gap_s = 0.05;  // a longer gap between samples is reported
+  // A larger correction of position or rotation in one iteration is a divergence: rejected.
+  double max_position_step_m = 1.0;
+  double max_rotation_step_rad = 0.2;
   // Degenerate geometry: the smallest eigenvalue of the points' position information (1/m^2,
-  // sum of n n^T / sigma^2) below this says a direction is barely constrained.
-  double degenerate_information = 1000.0;
+  // the sum of n n^T / sigma^2) below this says a direction is barely constrained. One LiDAR
+  // point on a plane facing that direction gives 1 / 0.001 = 1000; 20000 is twenty such points.
+  double degenerate_information = 20000.0;
 
   // Initial uncertainties (standard deviations).
   double init_accel_bias_sigma = 0.02;      // m/s^2, about 2 mg

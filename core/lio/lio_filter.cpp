@@ -2,10 +2,13 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "core/fusion/body_motion.hpp"
 #include "core/lio/imu_initializer.hpp"
@@ -46,8 +49,30 @@ const LioConfig& validated(const LioConfig& c) {
   if (!(c.max_imu_gap_s > 0.0)) fail("max_imu_gap_s", c.max_imu_gap_s, "must be > 0");
   if (c.max_scan_points == 0) fail("max_scan_points", 0, "must be > 0");
   if (c.pose_history < 4) fail("pose_history", static_cast<double>(c.pose_history), "must be >= 4");
-  if (!(c.init.init_window_s > 0.0))
+  if (!(c.init.init_window_s > 0.0)) {
     fail("init.init_window_s", c.init.init_window_s, "must be > 0");
+  }
+  if (!(c.init.moving_after_s >= c.init.init_window_s)) {
+    fail("init.moving_after_s", c.init.moving_after_s, "must be >= init.init_window_s");
+  }
+  // A zero initial sigma makes P singular and every update undefined.
+  for (const auto& [key, value] :
+       {std::pair{"init_accel_bias_sigma", c.init_accel_bias_sigma},
+        std::pair{"init_gyro_bias_sigma", c.init_gyro_bias_sigma},
+        std::pair{"init_velocity_sigma", c.init_velocity_sigma},
+        std::pair{"init_still_velocity_sigma", c.init_still_velocity_sigma},
+        std::pair{"init_tilt_sigma", c.init_tilt_sigma},
+        std::pair{"init_gravity_sigma", c.init_gravity_sigma},
+        std::pair{"plane_tolerance_m", c.plane_tolerance_m},
+        std::pair{"radar_plane_tolerance_m", c.radar_plane_tolerance_m},
+        std::pair{"radar_max_neighbour_distance_m", c.radar_max_neighbour_distance_m},
+        std::pair{"max_position_step_m", c.max_position_step_m},
+        std::pair{"max_rotation_step_rad", c.max_rotation_step_rad}}) {
+    if (!(value > 0.0) || !std::isfinite(value)) fail(key, value, "must be > 0");
+  }
+  if (!(c.min_point_weight >= 0.0 && c.min_point_weight < 1.0)) {
+    fail("min_point_weight", c.min_point_weight, "must be in [0, 1)");
+  }
   return c;
 }
 
@@ -77,12 +102,22 @@ LioFilter::LioFilter(const LioConfig& config, const Eigen::Isometry3d& body_from
       map_(config.map),
       world_points_(std::make_unique<Eigen::Vector3f[]>(config.downsample.max_voxels)),
       neighbours_(std::make_unique<MapNeighbour[]>(config.plane_neighbours)),
-      neighbour_points_(std::make_unique<Eigen::Vector3f[]>(config.plane_neighbours)) {}
+      neighbour_points_(std::make_unique<Eigen::Vector3f[]>(config.plane_neighbours)),
+      planes_(std::make_unique<Plane[]>(config.downsample.max_voxels + config.max_radar_points)),
+      plane_found_(std::make_unique<std::uint8_t[]>(config.downsample.max_voxels +
+                                                    config.max_radar_points)) {
+  // Every buffer written once, so its pages are resident from the start (see VoxelMap).
+  std::fill_n(world_points_.get(), config_.downsample.max_voxels, Eigen::Vector3f::Zero());
+  std::fill_n(planes_.get(), config_.downsample.max_voxels + config_.max_radar_points,
+              Plane{Eigen::Vector3d::UnitZ(), 0.0});
+  std::fill_n(radar_points_.get(), config_.max_radar_points, Eigen::Vector3d::Zero());
+  std::fill_n(radar_covariances_.get(), config_.max_radar_points, Eigen::Matrix3d::Zero());
+}
 
 void LioFilter::add_imu(const ImuSample& s) noexcept {
   if (!std::isfinite(s.gyro_radps[0] + s.gyro_radps[1] + s.gyro_radps[2] + s.accel_mps2[0] +
                      s.accel_mps2[1] + s.accel_mps2[2])) {
-    pending_status_ |= kLioTimeJump;  // unusable sample: treated like one out of order
+    pending_status_ |= kLioBadImu;
     return;
   }
   if (have_imu_ && s.time_ns <= last_imu_.time_ns) {
@@ -109,8 +144,10 @@ void LioFilter::add_imu(const ImuSample& s) noexcept {
     try_initialize();
     return;
   }
-  // Mid-point of the previous sample and this one over [time_ns_, s.time_ns]; the previous
-  // sample alone when the filter already stands past it (a scan ended in between).
+  // Mid-point of the previous sample and this one over [time_ns_, s.time_ns]. When a scan or a
+  // radar cycle ended between the two samples, the filter held the previous sample up to it and
+  // takes the mid-point over the rest of the interval.
+  imu_interval_s_ = 1e-9 * static_cast<double>(s.time_ns - last_imu_.time_ns);
   const Eigen::Vector3d gyro = 0.5 * (gyro_of(last_imu_) + gyro_of(s));
   const Eigen::Vector3d accel = 0.5 * (accel_of(last_imu_) + accel_of(s));
   last_imu_ = s;
@@ -143,6 +180,10 @@ void LioFilter::start(const NavState& x, bool moving) noexcept {
   p_(kErrRotation + 0, kErrRotation + 0) = var(config_.init_tilt_sigma);
   p_(kErrRotation + 1, kErrRotation + 1) = var(config_.init_tilt_sigma);
   p_(kErrRotation + 2, kErrRotation + 2) = 1e-6;
+  if (moving) {
+    // Gravity's magnitude from a moving window carries the motion's residue.
+    for (int k = 0; k < 3; ++k) p_(kErrGravity + k, kErrGravity + k) = var(0.1);
+  }
   initialized_ = true;
   init_imu_size_ = 0;
   init_velocity_size_ = 0;
@@ -180,26 +221,14 @@ void LioFilter::record_pose() noexcept {
 void LioFilter::pose_at(TimeNs t, Eigen::Quaterniond& rotation,
                         Eigen::Vector3d& position) const noexcept {
   const std::size_t cap = config_.pose_history;
-  const auto at = [&](std::size_t k) -> const TimedPose& {
-    return history_[(history_start_ + k) % cap];
-  };
-  // Binary search for the last pose at or before t.
-  std::size_t lo = 0, hi = history_size_;
-  while (hi - lo > 1) {
-    const std::size_t mid = (lo + hi) / 2;
-    if (at(mid).time_ns <= t) {
-      lo = mid;
-    } else {
-      hi = mid;
-    }
-  }
-  const TimedPose& a = at(lo);
+  const std::size_t lo = history_index_at(t);
+  const TimedPose& a = history_[(history_start_ + lo) % cap];
   if (lo + 1 >= history_size_ || t <= a.time_ns) {
     rotation = a.rotation;
     position = a.position;
     return;
   }
-  const TimedPose& b = at(lo + 1);
+  const TimedPose& b = history_[(history_start_ + lo + 1) % cap];
   const double u = static_cast<double>(t - a.time_ns) / static_cast<double>(b.time_ns - a.time_ns);
   rotation = a.rotation.slerp(u, b.rotation);
   position = (1.0 - u) * a.position + u * b.position;
@@ -238,12 +267,44 @@ void LioFilter::add_radar_velocity(TimeNs t, const EgoVelocity& ego) noexcept {
     return;
   }
   const Eigen::Matrix<double, kErrorDim, 3> k = (ldlt.solve(h * p_)).transpose();
+  const NavState before = x_;
   x_ = boxplus(x_, -k * residual);
-  p_ = (ErrorCovariance::Identity() - k * h) * p_;
+  // Joseph form: stays positive definite over thousands of 20 Hz updates.
+  const ErrorCovariance i_kh = ErrorCovariance::Identity() - k * h;
+  p_ = i_kh * p_ * i_kh.transpose() + k * c * k.transpose();
   p_ = 0.5 * (p_ + p_.transpose());
+  correct_history(before);
   ++velocity_updates_;
   record_pose();
   check_finite();
+}
+
+std::size_t LioFilter::history_index_at(TimeNs t) const noexcept {
+  const std::size_t cap = config_.pose_history;
+  std::size_t lo = 0, hi = history_size_;
+  while (hi - lo > 1) {
+    const std::size_t mid = (lo + hi) / 2;
+    if (history_[(history_start_ + mid) % cap].time_ns <= t) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  return lo;
+}
+
+void LioFilter::correct_history(const NavState& before) noexcept {
+  // The rigid correction T_after T_before^-1, applied to the poses since the last scan's end,
+  // so the deskew of the scan under way sees one consistent trajectory.
+  const Eigen::Matrix3d dr = x_.rotation * before.rotation.transpose();
+  const Eigen::Quaterniond dq(dr);
+  const std::size_t cap = config_.pose_history;
+  for (std::size_t k = history_size_; k-- > 0;) {
+    TimedPose& pose = history_[(history_start_ + k) % cap];
+    if (pose.time_ns < last_scan_end_ns_) break;
+    pose.rotation = (dq * pose.rotation).normalized();
+    pose.position = dr * (pose.position - before.position) + x_.position;
+  }
 }
 
 void LioFilter::deskew(const FusionInput& input) noexcept {
@@ -254,34 +315,71 @@ void LioFilter::deskew(const FusionInput& input) noexcept {
   pose_at(input.end_ns, end_rotation, end_position);
   const Eigen::Matrix3d end_inverse = end_rotation.toRotationMatrix().transpose();
   const Eigen::Matrix3d lidar_rotation = body_from_lidar_.linear();
+  const Eigen::Vector3d lidar_translation = body_from_lidar_.translation();
+  // end_from_lidar at history pose k: the LiDAR frame at that pose in the body frame at the end.
+  const auto transform_at = [&](std::size_t k) {
+    const TimedPose& pose = history_[(history_start_ + k) % config_.pose_history];
+    const Eigen::Matrix3d r = pose.rotation.toRotationMatrix();
+    Eigen::Matrix<float, 3, 4> m;
+    m.leftCols<3>() = (end_inverse * r * lidar_rotation).cast<float>();
+    m.col(3) = (end_inverse * (r * lidar_translation + pose.position - end_position)).cast<float>();
+    return m;
+  };
+  // The transforms at the two history poses around a point's time, blended linearly: over one
+  // IMU interval (5 ms) the body turns by milliradians, and the blend's error (about theta^2 / 8)
+  // stays far below a LiDAR point's noise. Points come in firing order, so the interval changes
+  // about once per IMU sample and each interval's two transforms are computed once.
+  TimeNs t0 = 0, t1 = -1;
+  bool held = true;
+  Eigen::Matrix<float, 3, 4> m0 = Eigen::Matrix<float, 3, 4>::Zero();
+  Eigen::Matrix<float, 3, 4> m1 = m0;
   const double min_range_sq = config_.min_range_m * config_.min_range_m;
   for (const FusionPoint& fp : input.points()) {
-    const Eigen::Vector3d p_lidar = fp.position.cast<double>();
-    if (!p_lidar.allFinite()) continue;
+    if (!fp.position.allFinite()) continue;
     if (fp.source == PointSource::kRadar) {
       if (!config_.use_radar_points || radar_size_ == config_.max_radar_points) continue;
+      const Eigen::Vector3d p_lidar = fp.position.cast<double>();
       radar_points_[radar_size_] = body_from_lidar_ * p_lidar;
       radar_covariances_[radar_size_] =
           lidar_rotation * fp.covariance.cast<double>() * lidar_rotation.transpose();
       ++radar_size_;
       continue;
     }
-    if (p_lidar.squaredNorm() < min_range_sq || deskewed_size_ == config_.max_scan_points) continue;
-    Eigen::Quaterniond q;
-    Eigen::Vector3d t;
-    pose_at(input.start_ns + fp.time_offset_ns, q, t);
-    const Eigen::Vector3d p_end =
-        end_inverse * (q * (body_from_lidar_ * p_lidar) + t - end_position);
+    if (fp.position.squaredNorm() < min_range_sq || deskewed_size_ == config_.max_scan_points) {
+      continue;
+    }
+    const TimeNs t = input.start_ns + fp.time_offset_ns;
+    if (!(t >= t0 && t <= t1)) {
+      const std::size_t k = history_index_at(t);
+      const TimeNs first = history_[(history_start_ + k) % config_.pose_history].time_ns;
+      m0 = transform_at(k);
+      held = k + 1 >= history_size_ || t < first;
+      if (held) {
+        // Past either end of the history: the pose there is held.
+        m1 = m0;
+        t0 = t < first ? std::numeric_limits<TimeNs>::min() : first;
+        t1 = t < first ? first - 1 : std::numeric_limits<TimeNs>::max();
+      } else {
+        m1 = transform_at(k + 1);
+        t0 = first;
+        t1 = history_[(history_start_ + k + 1) % config_.pose_history].time_ns;
+      }
+    }
+    const float u =
+        held ? 0.0f
+             : static_cast<float>(static_cast<double>(t - t0) / static_cast<double>(t1 - t0));
+    const Eigen::Matrix<float, 3, 4> m = m0 + u * (m1 - m0);
+    const Eigen::Vector3f p_end = m.leftCols<3>() * fp.position + m.col(3);
     LidarPoint& out = deskewed_[deskewed_size_++];
     out = LidarPoint{};
-    out.x = static_cast<float>(p_end.x());
-    out.y = static_cast<float>(p_end.y());
-    out.z = static_cast<float>(p_end.z());
+    out.x = p_end.x();
+    out.y = p_end.y();
+    out.z = p_end.z();
     out.intensity = fp.intensity;
   }
 }
 
-void LioFilter::accumulate(const NavState& x, Eigen::Matrix<double, 6, 6>& s,
+void LioFilter::accumulate(const NavState& x, bool search, Eigen::Matrix<double, 6, 6>& s,
                            Eigen::Matrix<double, 6, 1>& g) noexcept {
   s.setZero();
   g.setZero();
@@ -290,20 +388,27 @@ void LioFilter::accumulate(const NavState& x, Eigen::Matrix<double, 6, 6>& s,
   Eigen::Matrix3d position_information = Eigen::Matrix3d::Zero();
   const std::size_t k = config_.plane_neighbours;
   const std::span<MapNeighbour> found{neighbours_.get(), k};
+  std::size_t index = 0;  // the point's slot in planes_ and plane_found_
   const auto add = [&](const Eigen::Vector3d& p_body, double max_neighbour, double tolerance,
-                       bool radar, const Eigen::Matrix3d* covariance) {
+                       const Eigen::Matrix3d* radar_covariance) {
+    const std::size_t slot = index++;
     const Eigen::Vector3d p_world = x.rotation * p_body + x.position;
-    const std::size_t n =
-        map_.knn(p_world.cast<float>(), k, static_cast<float>(max_neighbour), found);
-    if (n < k) return;
-    for (std::size_t i = 0; i < n; ++i) neighbour_points_[i] = found[i].point;
-    Plane plane;
-    if (!fit_plane({neighbour_points_.get(), n}, tolerance, plane)) return;
+    if (search) {
+      plane_found_[slot] = 0;
+      const std::size_t n =
+          map_.knn(p_world.cast<float>(), k, static_cast<float>(max_neighbour), found);
+      if (n < k) return;
+      for (std::size_t j = 0; j < n; ++j) neighbour_points_[j] = found[j].point;
+      if (!fit_plane({neighbour_points_.get(), n}, tolerance, planes_[slot])) return;
+      plane_found_[slot] = 1;
+    }
+    if (plane_found_[slot] == 0) return;
+    const Plane& plane = planes_[slot];
     const double r = plane.distance(p_world);
     double variance = config_.lidar_noise_var_m2;
-    if (radar) {
+    if (radar_covariance != nullptr) {
       variance +=
-          plane.normal.dot(x.rotation * *covariance * x.rotation.transpose() * plane.normal);
+          plane.normal.dot(x.rotation * *radar_covariance * x.rotation.transpose() * plane.normal);
       if (!(r * r < config_.radar_residual_gate_sq * variance)) return;
       ++effective_radar_;
     } else {
@@ -320,12 +425,11 @@ void LioFilter::accumulate(const NavState& x, Eigen::Matrix<double, 6, 6>& s,
     position_information.noalias() += plane.normal * plane.normal.transpose() / variance;
   };
   for (const Eigen::Vector3f& p : downsampler_.points()) {
-    add(p.cast<double>(), config_.max_neighbour_distance_m, config_.plane_tolerance_m, false,
-        nullptr);
+    add(p.cast<double>(), config_.max_neighbour_distance_m, config_.plane_tolerance_m, nullptr);
   }
   for (std::size_t i = 0; i < radar_size_; ++i) {
     add(radar_points_[i], config_.radar_max_neighbour_distance_m, config_.radar_plane_tolerance_m,
-        true, &radar_covariances_[i]);
+        &radar_covariances_[i]);
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(position_information,
                                                            Eigen::EigenvaluesOnly);
@@ -335,8 +439,6 @@ void LioFilter::accumulate(const NavState& x, Eigen::Matrix<double, 6, 6>& s,
 void LioFilter::iterate_update() noexcept {
   const NavState prior = x_;
   const ErrorCovariance prior_p = p_;
-  const Eigen::LDLT<ErrorCovariance> prior_ldlt(prior_p);
-  const ErrorCovariance prior_inverse = prior_ldlt.solve(ErrorCovariance::Identity());
   NavState x = prior;
   ErrorCovariance m = prior_p;
   ErrorCovariance s_full = ErrorCovariance::Zero();
@@ -344,24 +446,43 @@ void LioFilter::iterate_update() noexcept {
   Eigen::Matrix<double, 6, 1> g;
   int iterations = 0;
   bool rejected = false;
+  // FAST-LIO2's schedule: the planes are searched at the first iteration and reused while the
+  // state moves; once the step is below the threshold they are searched again at the new state,
+  // and the iteration that follows on them ends it if it converges too. Unless the state has
+  // moved less than research_distance_m (and research_angle_rad) since the search: then the
+  // points would find the same neighbours, and the search is saved.
+  bool search = true;
+  NavState searched_at = x;
   for (int it = 0; it < config_.max_iterations; ++it) {
     ++iterations;
-    accumulate(x, s, g);
+    accumulate(x, search, s, g);
     if (effective_ + effective_radar_ < config_.min_effective_points) break;
     s_full.setZero();
     s_full.topLeftCorner<6, 6>() = s;
     ErrorVector g_full = ErrorVector::Zero();
     g_full.head<6>() = g;
-    const Eigen::LDLT<ErrorCovariance> ldlt(prior_inverse + s_full);
-    m = ldlt.solve(ErrorCovariance::Identity());
+    // M = (P^-1 + S)^-1 = (I + P S)^-1 P: no inverse of P, which may be near singular where a
+    // direction is barely uncertain (the initial yaw).
+    m = (ErrorCovariance::Identity() + prior_p * s_full).partialPivLu().solve(prior_p);
     const ErrorVector from_prior = boxminus(x, prior);
     const ErrorVector dx = -m * g_full - (ErrorCovariance::Identity() - m * s_full) * from_prior;
-    if (!dx.allFinite() || dx.norm() > config_.max_update_step) {
+    if (!dx.allFinite() || dx.segment<3>(kErrPosition).norm() > config_.max_position_step_m ||
+        dx.segment<3>(kErrRotation).norm() > config_.max_rotation_step_rad) {
       rejected = true;
       break;
     }
+    if (search) searched_at = x;
     x = boxplus(x, dx);
-    if (dx.norm() < config_.convergence) break;
+    const bool converged = dx.norm() < config_.convergence;
+    if (converged && search) break;
+    if (converged) {
+      const ErrorVector moved = boxminus(x, searched_at);
+      if (moved.segment<3>(kErrPosition).norm() < config_.research_distance_m &&
+          moved.segment<3>(kErrRotation).norm() < config_.research_angle_rad) {
+        break;
+      }
+    }
+    search = converged;
   }
   out_.iterations = iterations;
   if (rejected) {
@@ -405,9 +526,8 @@ const LioOutput& LioFilter::process_scan(const FusionInput& input) noexcept {
     return out_;
   }
   if (input.end_ns < time_ns_) {
-    // Older than what the filter has already integrated: the pose there is history.
+    // Older than what the filter has already integrated: not used, and no pose for it.
     out_.status |= kLioTimeJump;
-    fill_output(input);
     return out_;
   }
   propagate_to(input.end_ns, gyro_of(last_imu_), accel_of(last_imu_));
@@ -434,6 +554,7 @@ const LioOutput& LioFilter::process_scan(const FusionInput& input) noexcept {
     return out_;
   }
   record_pose();
+  last_scan_end_ns_ = input.end_ns;
   fill_output(input);
   return out_;
 }
@@ -450,9 +571,19 @@ void LioFilter::fill_output(const FusionInput& input) noexcept {
   const Eigen::Matrix3d rt = x_.rotation.transpose();
   out_.body_velocity = rt * x_.velocity;
   out_.body_angular_rate = gyro_of(last_imu_) - x_.gyro_bias;
-  out_.twist_covariance.topLeftCorner<3, 3>() =
-      rt * p_.block<3, 3>(kErrVelocity, kErrVelocity) * x_.rotation;
-  const double gyro_var = config_.imu_noise.gyro_noise * config_.imu_noise.gyro_noise;
+  // v_body = R^T v: d/d(dv) = R^T, d/d(dtheta) = [v_body]x.
+  Eigen::Matrix<double, 3, 6> j;
+  j.leftCols<3>() = rt;
+  j.rightCols<3>() = skew(out_.body_velocity);
+  Eigen::Matrix<double, 6, 6> vr;
+  vr.topLeftCorner<3, 3>() = p_.block<3, 3>(kErrVelocity, kErrVelocity);
+  vr.topRightCorner<3, 3>() = p_.block<3, 3>(kErrVelocity, kErrRotation);
+  vr.bottomLeftCorner<3, 3>() = p_.block<3, 3>(kErrRotation, kErrVelocity);
+  vr.bottomRightCorner<3, 3>() = p_.block<3, 3>(kErrRotation, kErrRotation);
+  out_.twist_covariance.topLeftCorner<3, 3>() = j * vr * j.transpose();
+  // One sample's rate noise: the density squared times the sample rate.
+  const double gyro_var =
+      config_.imu_noise.gyro_noise * config_.imu_noise.gyro_noise / std::max(imu_interval_s_, 1e-4);
   out_.twist_covariance.bottomRightCorner<3, 3>() =
       p_.block<3, 3>(kErrGyroBias, kErrGyroBias) + gyro_var * Eigen::Matrix3d::Identity();
   out_.effective_points = effective_;
@@ -463,11 +594,15 @@ void LioFilter::fill_output(const FusionInput& input) noexcept {
 
 void LioFilter::check_finite() noexcept {
   if (x_.finite() && p_.allFinite()) return;
-  // Start again from the IMU: the map is kept (it is in the old world frame, which a new start
-  // does not share, so it is cleared by rebuilding from the next scans).
+  // Start again from the IMU, in a new world frame: the map and the pose history belong to the
+  // old one.
   initialized_ = false;
   init_imu_size_ = 0;
   init_velocity_size_ = 0;
+  history_size_ = 0;
+  effective_ = 0;
+  effective_radar_ = 0;
+  map_.clear();
   x_ = NavState{};
   p_ = ErrorCovariance::Identity();
   pending_status_ |= kLioReinitialized;

@@ -31,6 +31,7 @@
 #include "core/lio/lio_config.hpp"
 #include "core/lio/lio_output.hpp"
 #include "core/lio/lio_state.hpp"
+#include "core/lio/plane_fit.hpp"
 #include "core/lio/voxel_downsample.hpp"
 #include "core/lio/voxel_map.hpp"
 #include "core/radar/ego_velocity.hpp"
@@ -69,12 +70,18 @@ class LioFilter {
   // Propagates from time_ns_ to t holding the rates and forces `gyro`, `accel`.
   void propagate_to(TimeNs t, const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel) noexcept;
   void record_pose() noexcept;
+  // The last history pose at or before t (the first when t precedes them all).
+  std::size_t history_index_at(TimeNs t) const noexcept;
   // The pose at t from the history (interpolated; held past its ends).
   void pose_at(TimeNs t, Eigen::Quaterniond& rotation, Eigen::Vector3d& position) const noexcept;
   void deskew(const FusionInput& input) noexcept;
+  // After a velocity update: moves the poses recorded since the last scan's end by the update's
+  // rigid correction (before: the state just before it).
+  void correct_history(const NavState& before) noexcept;
   // One pass over the points at state x: accumulates the information S and gradient g of the
-  // position and rotation blocks.
-  void accumulate(const NavState& x, Eigen::Matrix<double, 6, 6>& s,
+  // position and rotation blocks. search: find each point's neighbours and plane afresh (else
+  // the last search's planes, at the current state's residuals).
+  void accumulate(const NavState& x, bool search, Eigen::Matrix<double, 6, 6>& s,
                   Eigen::Matrix<double, 6, 1>& g) noexcept;
   void iterate_update() noexcept;
   void update_map() noexcept;
@@ -96,6 +103,8 @@ class LioFilter {
   std::uint32_t pending_status_ = 0;  // status bits since the last scan
   std::uint32_t velocity_updates_ = 0;
   bool imu_since_scan_ = false;
+  double imu_interval_s_ = 0.005;  // the last IMU step
+  TimeNs last_scan_end_ns_ = 0;
 
   // Before initialisation: the recent IMU samples and radar body velocities.
   std::unique_ptr<ImuSample[]> init_imu_;
@@ -121,6 +130,9 @@ class LioFilter {
   std::unique_ptr<Eigen::Vector3f[]> world_points_;  // the registered points, for insertion
   std::unique_ptr<MapNeighbour[]> neighbours_;
   std::unique_ptr<Eigen::Vector3f[]> neighbour_points_;
+  // Per point (LiDAR then radar): the plane of the last search, and whether it had one.
+  std::unique_ptr<Plane[]> planes_;
+  std::unique_ptr<std::uint8_t[]> plane_found_;
 
   LioOutput out_;
   PropagatedPose propagated_;

@@ -23,6 +23,7 @@ enum LioStatus : std::uint32_t {
   kLioVelocityRejected = 1u << 7,  // a radar velocity failed the chi-square gate
   kLioMapRefused = 1u << 8,        // the map was full and refused new voxels
   kLioNoImu = 1u << 9,             // no IMU sample since the last scan
+  kLioBadImu = 1u << 10,           // an IMU sample with a non-finite value, dropped
 };
 
 struct LioOutput {
@@ -31,7 +32,8 @@ struct LioOutput {
   std::uint64_t sequence = 0;                          // the scan's
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // body in the world
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
-  // Position then rotation (small body-frame angles), m^2 and rad^2.
+  // Position (world) then rotation (small body-frame angles, R Exp(dtheta)), m^2 and rad^2. A
+  // ROS publisher rotates the rotation block into the world frame (R C R^T).
   Eigen::Matrix<double, 6, 6> pose_covariance = Eigen::Matrix<double, 6, 6>::Zero();
   Eigen::Vector3d body_velocity = Eigen::Vector3d::Zero();      // body frame, m/s
   Eigen::Vector3d body_angular_rate = Eigen::Vector3d::Zero();  // body frame, rad/s, bias off

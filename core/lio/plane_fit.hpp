@@ -5,8 +5,9 @@
 // neighbours (rows of A), n = m / |m|, d = 1 / |m|: FAST-LIO2's fit, which needs no centroid or
 // eigen decomposition. It is accepted only when every neighbour lies within max_point_distance_m
 // of it; a corner, an edge or vegetation leaves some neighbour farther and gives no residual.
-// A plane through the origin (d = 0) cannot be written this way; with map points in the world
-// frame only a surface through the world origin is affected, and the fit then fails cleanly.
+// A plane through the origin (d = 0) cannot be written this way, and one near it is fitted
+// with a bias (the algebraic fit's error grows as d shrinks); with map points in the world
+// frame only surfaces within centimetres of the world origin are affected.
 
 #include <Eigen/Core>
 #include <span>

@@ -1,5 +1,6 @@
 #include "core/lio/voxel_downsample.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -35,7 +36,10 @@ VoxelDownsampler::VoxelDownsampler(const VoxelDownsampleConfig& config)
       inv_voxel_size_(1.0f / config.voxel_size_m),
       table_(config.max_voxels),
       points_(std::make_unique<Eigen::Vector3f[]>(config.max_voxels)),
-      counts_(std::make_unique<std::uint32_t[]>(config.max_voxels)) {}
+      counts_(std::make_unique<std::uint32_t[]>(config.max_voxels)) {
+  // Written once, so its pages are resident from the start (see VoxelMap).
+  std::fill_n(points_.get(), config_.max_voxels, Eigen::Vector3f::Zero());
+}
 
 DownsampleStats VoxelDownsampler::downsample(std::span<const LidarPoint> points) noexcept {
   DownsampleStats stats;

@@ -77,6 +77,10 @@ VoxelMap::VoxelMap(const VoxelMapConfig& config)
   const auto norm_sq = [](const VoxelKey& o) { return o.x * o.x + o.y * o.y + o.z * o.z; };
   std::stable_sort(offsets_.begin(), offsets_.begin() + offset_count_,
                    [&](const VoxelKey& a, const VoxelKey& b) { return norm_sq(a) < norm_sq(b); });
+  // Written once here, so every page is resident from the start: the map's memory does not
+  // grow (page by page, on first touch) as it fills.
+  std::fill_n(points_.get(), config_.max_voxels * config_.points_per_voxel,
+              Eigen::Vector3f::Zero());
 }
 
 MapInsertStats VoxelMap::insert(std::span<const Eigen::Vector3f> world_points) noexcept {
@@ -147,6 +151,13 @@ MapEvictStats VoxelMap::evict_far_from(const Eigen::Vector3f& position) noexcept
     }
   }
   return stats;
+}
+
+void VoxelMap::clear() noexcept {
+  table_.clear();
+  point_count_ = 0;
+  swept_ = false;
+  refused_ = false;
 }
 
 void VoxelMap::remove(std::uint32_t voxel) noexcept {

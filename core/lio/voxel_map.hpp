@@ -124,6 +124,9 @@ class VoxelMap {
   std::size_t knn(const Eigen::Vector3f& query, std::size_t k, float max_distance_m,
                   std::span<MapNeighbour> out) const noexcept;
 
+  // Forgets every voxel (a restart of the odometry in a new world frame); no allocation.
+  void clear() noexcept;
+
   // The points stored in one voxel, in insertion order; empty when it has none.
   std::span<const Eigen::Vector3f> voxel_points(const VoxelKey& key) const noexcept;
 

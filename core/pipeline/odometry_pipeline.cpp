@@ -74,6 +74,7 @@ void OdometryPipeline::add_radar(const RadarScan& scan) noexcept {
   }
   last_radar_ns_ = scan.time_ns;
   RadarCycle& c = radar_[radar_next_];
+  if (radar_count_ == kRadarCycles && !c.fed) ++stats_.radar_overwritten;
   c.scan = scan;
   c.ego = estimator_.estimate(c.scan, c.split);
   c.fed = false;
@@ -116,13 +117,15 @@ const OdometryPipeline::RadarCycle* OdometryPipeline::radar_at(TimeNs t) const n
   return best;
 }
 
-void OdometryPipeline::lidar_only_input(const LidarScan& scan) noexcept {
+void OdometryPipeline::input_without_selector(const LidarScan& scan, bool with_lidar) noexcept {
   FusionInput& in = *lidar_input_;
   in.clear();
   in.start_ns = scan.start_ns;
   in.end_ns = scan.end_ns;
   in.sequence = scan.sequence;
-  in.mode = FusionMode::kLidar;
+  in.mode = with_lidar ? FusionMode::kLidar : FusionMode::kRadar;
+  input_ = &in;
+  if (!with_lidar) return;
   FusionPoint fp;
   fp.source = PointSource::kLidar;
   fp.covariance.setZero();
@@ -133,7 +136,6 @@ void OdometryPipeline::lidar_only_input(const LidarScan& scan) noexcept {
         std::min<std::uint32_t>(p.time_offset_ns, std::numeric_limits<std::int32_t>::max()));
     if (!in.push(fp)) break;
   }
-  input_ = &in;
 }
 
 const LioOutput& OdometryPipeline::add_lidar(const LidarScan& scan) noexcept {
@@ -141,13 +143,17 @@ const LioOutput& OdometryPipeline::add_lidar(const LidarScan& scan) noexcept {
   feed_until(scan.end_ns);
   const RadarCycle* radar =
       config_.method == OdometryMethod::kLidar ? nullptr : radar_at(scan.end_ns);
+  if (radar != nullptr && scan.end_ns - radar->scan.time_ns > config_.max_radar_age_ns) {
+    radar = nullptr;
+  }
   if (radar == nullptr) {
     if (config_.method != OdometryMethod::kLidar) ++stats_.scans_without_radar;
-    lidar_only_input(scan);
+    input_without_selector(scan, config_.method != OdometryMethod::kRadar);
     return filter_.process_scan(*input_);
   }
   const std::span<const ImuSample> imu{imu_.get(), imu_size_};
-  const Eigen::Vector3d rate = angular_rate_at(imu, radar->scan.time_ns);
+  const Eigen::Vector3d rate =
+      angular_rate_at(imu, radar->scan.time_ns) - filter_.state().gyro_bias;
   const Eigen::Vector3d body_velocity =
       radar->ego.valid() ? body_velocity_from_radar(radar->ego.velocity, body_from_radar_, rate)
                          : Eigen::Vector3d::Zero();

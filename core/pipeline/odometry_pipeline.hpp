@@ -12,7 +12,10 @@
 // Methods (what `lrodom-bench lio --method` compares):
 //   kFusion: the whole pipeline (selector, radar points, radar velocity);
 //   kLidar:  LiDAR and IMU only (no radar at all: every LiDAR point, no dynamic removal);
-//   kRadar:  radar and IMU only (the radar's static points and velocity; the LiDAR unused).
+//   kRadar:  radar and IMU only: the radar's velocity, and its static points against a map
+//            that, without the LiDAR, stays empty; so in effect Doppler-inertial odometry.
+// The radar's watermark is the caller's too: a scan is handed over once the radar cycles
+// measured before its end have arrived (their lists take tens of milliseconds on the bus).
 
 #include <Eigen/Geometry>
 #include <array>
@@ -46,15 +49,20 @@ struct PipelineConfig {
   // A scan that then arrives with an end before what was fed is reported (kLioTimeJump) and
   // not used; the driver hands a scan over within tens of milliseconds of its end.
   TimeNs feed_lag_ns = 300'000'000;
+  // A radar cycle older than this at a scan's end is not used for it (a silent radar): the scan
+  // goes on as if there were no radar. Three cycles at 20 Hz.
+  TimeNs max_radar_age_ns = 150'000'000;
 };
 
 struct PipelineStats {
   std::uint64_t scans = 0;
   std::uint64_t radar_cycles = 0;
   std::uint64_t imu_samples = 0;
-  std::uint64_t late_imu = 0;             // older than the last sample fed to the filter: dropped
-  std::uint64_t late_radar = 0;           // older than the last cycle fed: dropped
-  std::uint64_t scans_without_radar = 0;  // kFusion/kRadar with no radar cycle yet: LiDAR only
+  std::uint64_t late_imu = 0;    // older than the last sample fed to the filter: dropped
+  std::uint64_t late_radar = 0;  // older than the last cycle fed: dropped
+  // kFusion: no recent radar cycle, the LiDAR alone; kRadar: nothing to measure, IMU alone.
+  std::uint64_t scans_without_radar = 0;
+  std::uint64_t radar_overwritten = 0;  // cycles pushed out of the ring before being fed
 };
 
 class OdometryPipeline {
@@ -88,7 +96,9 @@ class OdometryPipeline {
   void feed_until(TimeNs t) noexcept;
   // The newest radar cycle measured at or before t, or null.
   const RadarCycle* radar_at(TimeNs t) const noexcept;
-  void lidar_only_input(const LidarScan& scan) noexcept;
+  // This scan's input without the selector: every LiDAR point (kLidar), or none (kRadar, no
+  // radar cycle to give points).
+  void input_without_selector(const LidarScan& scan, bool with_lidar) noexcept;
 
   PipelineConfig config_;
   Eigen::Isometry3d body_from_lidar_;

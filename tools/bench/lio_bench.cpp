@@ -4,9 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "tools/bench/sensor_replay.hpp"
@@ -25,6 +27,16 @@ double quantile(std::vector<double> v, double q) {
   if (v.empty()) return kNan;
   std::sort(v.begin(), v.end());
   return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+}
+
+// VmRSS from /proc/self/status, in MiB; 0 when it cannot be read.
+double resident_mib() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmRSS:", 0) == 0) return std::strtod(line.c_str() + 6, nullptr) / 1024.0;
+  }
+  return 0.0;
 }
 
 std::string json_number(double v) {
@@ -83,20 +95,29 @@ LioFigures evaluate_lio(const sim::Scenario& s, const std::string& dir,
 
   // IMU samples and radar cycles go to the pipeline as the log is read; add_lidar, timed, feeds
   // them to the filter up to the scan's end. The radar's ego-velocity runs in add_radar, outside
-  // the timing (about 12 us per cycle, two cycles per scan).
-  replay.on_radar([&](const core::RadarScan& r) { pipeline->add_radar(r); });
-  replay.on_imu([&](const core::ImuSample& sample) { pipeline->add_imu(sample); });
+  // the timing (about 12 us per cycle, two cycles per scan). Allocations are counted in every
+  // call into the pipeline (not in the replay's own reading) once the warm-up scans are done.
+  const auto counted = [&](auto&& call) {
+    const bool counting = allocations && f.scans >= kWarmupScans;
+    const std::uint64_t before = counting ? allocations() : 0;
+    call();
+    if (counting) counted_allocations += allocations() - before;
+  };
+  replay.on_radar([&](const core::RadarScan& r) { counted([&] { pipeline->add_radar(r); }); });
+  replay.on_imu([&](const core::ImuSample& imu) { counted([&] { pipeline->add_imu(imu); }); });
   while (const core::LidarScan* scan = replay.next()) {
     if (scan->partial) continue;
-    const std::uint64_t before = allocations ? allocations() : 0;
-    const auto start = std::chrono::steady_clock::now();
-    const core::LioOutput& out = pipeline->add_lidar(*scan);
-    const double ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    if (allocations && f.scans >= kWarmupScans) {
-      counted_allocations += allocations() - before;
-      ++counted_scans;
-    }
+    const core::LioOutput* result = nullptr;
+    double ms = 0.0;
+    counted([&] {
+      const auto start = std::chrono::steady_clock::now();
+      result = &pipeline->add_lidar(*scan);
+      ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+               .count();
+    });
+    const core::LioOutput& out = *result;
+    if (allocations && f.scans >= kWarmupScans) ++counted_scans;
+    if (f.scans == kWarmupScans) f.rss_after_warmup_mib = resident_mib();
     ++f.scans;
     f.scans_lidar += out.mode == core::FusionMode::kLidar;
     f.scans_radar += out.mode == core::FusionMode::kRadar;
@@ -109,6 +130,7 @@ LioFigures evaluate_lio(const sim::Scenario& s, const std::string& dir,
     times_ms.push_back(ms);
     estimate.push_back({s.lidar.sim.clock.to_true(out.time_ns), out.position, out.orientation});
   }
+  f.rss_at_end_mib = resident_mib();
   f.median_ms_per_scan = quantile(times_ms, 0.5);
   f.p99_ms_per_scan = quantile(times_ms, 0.99);
   f.max_ms_per_scan = times_ms.empty() ? kNan : *std::max_element(times_ms.begin(), times_ms.end());
@@ -146,6 +168,8 @@ void print_text(const LioFigures& f) {
     std::printf("allocations per scan after %zu scans: %.3f\n", kWarmupScans,
                 f.allocations_per_scan);
   }
+  std::printf("resident memory: %.1f MiB after %zu scans, %.1f MiB at the end\n",
+              f.rss_after_warmup_mib, kWarmupScans, f.rss_at_end_mib);
   if (f.eval) {
     const eval::EvalFigures& e = *f.eval;
     std::printf(
@@ -166,7 +190,8 @@ void print_json(const LioFigures& f) {
       "\"scans_few_points\": %zu, \"scans_rejected\": %zu, \"scans_degenerate\": %zu, "
       "\"median_ms_per_scan\": %s, \"p99_ms_per_scan\": %s, \"allocations_per_scan\": %s, "
       "\"ape_rmse\": %s, \"ape_max\": %s, \"rpe_rmse_1frame\": %s, \"rpe_rmse_10m\": %s, "
-      "\"drift_percent\": %s, \"matched_poses\": %zu}\n",
+      "\"drift_percent\": %s, \"matched_poses\": %zu, \"rss_after_warmup_mib\": %s, "
+      "\"rss_at_end_mib\": %s}\n",
       f.scenario.c_str(), static_cast<unsigned long long>(f.seed), method_name(f.method), f.scans,
       f.scans_lidar, f.scans_radar, f.scans_hybrid, f.scans_few_points, f.scans_rejected,
       f.scans_degenerate, json_number(f.median_ms_per_scan).c_str(),
@@ -176,7 +201,8 @@ void print_json(const LioFigures& f) {
       json_number(e ? e->ape_translation_m.max : nan).c_str(),
       json_number(e ? e->rpe_1frame_translation_m.rmse : nan).c_str(),
       json_number(e ? e->rpe_segment_translation_m.rmse : nan).c_str(),
-      json_number(e ? e->drift_percent : nan).c_str(), e ? e->matched_poses : std::size_t{0});
+      json_number(e ? e->drift_percent : nan).c_str(), e ? e->matched_poses : std::size_t{0},
+      json_number(f.rss_after_warmup_mib).c_str(), json_number(f.rss_at_end_mib).c_str());
 }
 
 }  // namespace lrodom::bench

@@ -46,6 +46,10 @@ struct LioFigures {
   double max_ms_per_scan = 0.0;
   double allocations_per_scan = -1.0;  // after the first 10 scans; -1: not counted
   std::size_t map_points = 0;
+  // Resident memory of the process (VmRSS) once the warm-up scans are done, and at the end of
+  // the run: the odometry's memory is flat when they agree. 0: unknown.
+  double rss_after_warmup_mib = 0.0;
+  double rss_at_end_mib = 0.0;
   std::optional<eval::EvalFigures> eval;  // when the ground truth is known
 };
 

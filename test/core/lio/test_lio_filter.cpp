@@ -154,6 +154,7 @@ TEST(LioFilter, BadImuInputIsReportedAndNeverPoisonsThePose) {
   room_scan(rig.input, Eigen::Vector3f::Zero(), false, rig.t - 100'000'000, rig.t - kStep);
   const LioOutput& out = rig.filter.process_scan(rig.input);
   EXPECT_TRUE(out.valid);
+  EXPECT_TRUE(out.status & kLioBadImu);
   EXPECT_TRUE(out.status & kLioTimeJump);
   EXPECT_TRUE(out.status & kLioImuGap);
   EXPECT_TRUE(out.position.allFinite());
@@ -162,7 +163,7 @@ TEST(LioFilter, BadImuInputIsReportedAndNeverPoisonsThePose) {
   room_scan(rig.input, Eigen::Vector3f::Zero(), false, 0, 50'000'000);
   const LioOutput& old = rig.filter.process_scan(rig.input);
   EXPECT_TRUE(old.status & kLioTimeJump);
-  EXPECT_TRUE(old.position.allFinite());
+  EXPECT_FALSE(old.valid);
 }
 
 TEST(LioFilter, ScanWithoutPointsPropagatesOnTheImu) {
