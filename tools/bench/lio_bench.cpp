@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "tools/bench/sensor_replay.hpp"
+#include "tools/bench/sensor_setup.hpp"
 #include "tools/bench/sim_cache.hpp"
 #include "tools/eval/tum_trajectory.hpp"
 
@@ -69,26 +70,20 @@ LioFigures run_lio_bench(const LioBenchOptions& options, const AllocationCounter
   return f;
 }
 
-LioFigures evaluate_lio(const sim::Scenario& s, const std::string& dir,
-                        const core::PipelineConfig& config, const std::string& tum_out,
-                        const AllocationCounter& allocations) {
+namespace {
+
+// The replay loop both entry points share: every scan through the pipeline, the figures
+// gathered, the estimate's poses stamped by `output_time` (the scan's end in, the estimate's
+// time out).
+template <typename OutputTime>
+LioFigures replay_lio(const SensorSetup& setup, const std::string& pcap, const std::string& candump,
+                      const core::PipelineConfig& config, OutputTime output_time,
+                      const AllocationCounter& allocations, eval::Trajectory& estimate) {
   LioFigures f;
-  f.scenario = s.name;
-  f.seed = s.seed;
   f.method = config.method;
-
-  ReplayConfig replay_config;
-  replay_config.lidar.model = core::LidarModel::kVlp16;
-  replay_config.lidar_port = s.lidar.data_destination.port;
-  replay_config.can_interface = s.can_interface;
-  replay_config.radar.base_id = s.radar.config.base_id;
-  replay_config.radar.latency_ns = s.radar.config.frame_ready_delay_ns;
-  replay_config.imu.latency_ns = s.imu.frame_ready_delay_ns;
-  SensorReplay replay(dir + "/lidar.pcap", dir + "/can.log", replay_config);
-
-  const auto pipeline = std::make_unique<core::OdometryPipeline>(config, s.lidar.body_from_lidar,
-                                                                 s.radar.config.radar_in_body);
-  eval::Trajectory estimate;
+  SensorReplay replay(pcap, candump, setup.replay);
+  const auto pipeline = std::make_unique<core::OdometryPipeline>(config, setup.body_from_lidar,
+                                                                 setup.body_from_radar);
   std::vector<double> times_ms;
   std::uint64_t counted_allocations = 0;
   std::size_t counted_scans = 0;
@@ -128,7 +123,7 @@ LioFigures evaluate_lio(const sim::Scenario& s, const std::string& dir,
     f.scans_degenerate += (out.status & core::kLioDegenerate) != 0;
     if (!out.valid) continue;
     times_ms.push_back(ms);
-    estimate.push_back({s.lidar.sim.clock.to_true(out.time_ns), out.position, out.orientation});
+    estimate.push_back({output_time(out.time_ns), out.position, out.orientation});
   }
   f.rss_at_end_mib = resident_mib();
   f.median_ms_per_scan = quantile(times_ms, 0.5);
@@ -139,16 +134,62 @@ LioFigures evaluate_lio(const sim::Scenario& s, const std::string& dir,
         static_cast<double>(counted_allocations) / static_cast<double>(counted_scans);
   }
   f.map_points = pipeline->filter().map().point_count();
+  return f;
+}
 
-  if (!tum_out.empty()) {
-    std::ofstream out(tum_out);
-    if (!out) throw std::runtime_error(tum_out + ": cannot be written");
-    eval::write_tum(out, estimate);
-  }
-  const eval::Trajectory truth = eval::read_tum_file(dir + "/groundtruth.tum");
+void write_estimate(const std::string& path, const eval::Trajectory& estimate) {
+  if (path.empty()) return;
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot be written");
+  eval::write_tum(out, estimate);
+}
+
+// APE after SE(3) alignment, the ground truth interpolated to the estimate's times.
+std::optional<eval::EvalFigures> grade(const std::string& truth_path,
+                                       const eval::Trajectory& estimate) {
+  if (estimate.size() < eval::kMinPosesToAlign) return std::nullopt;
   eval::EvalOptions options;
   options.association.interpolate = true;
-  if (estimate.size() >= eval::kMinPosesToAlign) f.eval = eval::evaluate(truth, estimate, options);
+  return eval::evaluate(eval::read_tum_file(truth_path), estimate, options);
+}
+
+}  // namespace
+
+LioFigures evaluate_lio(const sim::Scenario& s, const std::string& dir,
+                        const core::PipelineConfig& config, const std::string& tum_out,
+                        const AllocationCounter& allocations) {
+  SensorSetup setup;
+  setup.replay.lidar.model = core::LidarModel::kVlp16;
+  setup.replay.lidar_port = s.lidar.data_destination.port;
+  setup.replay.can_interface = s.can_interface;
+  setup.replay.radar.base_id = s.radar.config.base_id;
+  setup.replay.radar.latency_ns = s.radar.config.frame_ready_delay_ns;
+  setup.replay.imu.latency_ns = s.imu.frame_ready_delay_ns;
+  setup.body_from_lidar = s.lidar.body_from_lidar;
+  setup.body_from_radar = s.radar.config.radar_in_body;
+  eval::Trajectory estimate;
+  LioFigures f = replay_lio(
+      setup, dir + "/lidar.pcap", dir + "/can.log", config,
+      [&](core::TimeNs t) { return s.lidar.sim.clock.to_true(t); }, allocations, estimate);
+  f.scenario = s.name;
+  f.seed = s.seed;
+  write_estimate(tum_out, estimate);
+  f.eval = grade(dir + "/groundtruth.tum", estimate);
+  return f;
+}
+
+LioFigures run_lio_on_captures(const LioCaptureOptions& options,
+                               const AllocationCounter& allocations) {
+  const SensorSetup setup = load_sensor_setup(options.config);
+  core::PipelineConfig config;
+  config.method = options.method;
+  eval::Trajectory estimate;
+  LioFigures f = replay_lio(
+      setup, options.pcap, options.candump, config, [](core::TimeNs t) { return t; }, allocations,
+      estimate);
+  f.scenario = options.pcap;
+  write_estimate(options.tum_out, estimate);
+  if (!options.groundtruth.empty()) f.eval = grade(options.groundtruth, estimate);
   return f;
 }
 

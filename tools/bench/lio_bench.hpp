@@ -28,6 +28,17 @@ struct LioBenchOptions {
   std::string tum_out;  // write the estimate here when not empty
 };
 
+// A recorded run instead of a scenario: its sensors' configuration (sensor_setup.hpp), its
+// captures, and optionally a ground truth in TUM format on the captures' clock.
+struct LioCaptureOptions {
+  std::string config;
+  std::string pcap;
+  std::string candump;
+  std::string groundtruth;  // empty: no evaluation
+  core::OdometryMethod method = core::OdometryMethod::kFusion;
+  std::string tum_out;
+};
+
 // Allocations counted by the caller's operator new (the bench binary replaces it); null: not
 // counted.
 using AllocationCounter = std::function<std::uint64_t()>;
@@ -55,6 +66,11 @@ struct LioFigures {
 
 // Simulates the scenario (or reuses the cached run) and evaluates the odometry on it.
 LioFigures run_lio_bench(const LioBenchOptions& options, const AllocationCounter& allocations);
+
+// Runs the odometry over recorded captures; the estimate's times are the scans' ends as the
+// drivers stamp them.
+LioFigures run_lio_on_captures(const LioCaptureOptions& options,
+                               const AllocationCounter& allocations);
 
 // Runs the odometry over the run in run_dir (written by sim::run_scenario for `scenario`).
 // tum_out: where to write the estimate, or empty.

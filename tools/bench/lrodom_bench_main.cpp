@@ -3,6 +3,8 @@
 //   lrodom-bench selector --scenario NAME [--seed N] [--mode scan|sector] [--json] [--no-cache]
 //   lrodom-bench lio --scenario NAME [--seed N] [--method lidar|radar|fusion] [--tum-out F]
 //                    [--json] [--no-cache]
+//   lrodom-bench lio --config C --pcap P --candump L [--groundtruth F] [--method M]
+//                    [--tum-out F] [--json]
 //
 // Exit status: 0 done, 1 the run failed, 2 bad usage.
 //
@@ -19,6 +21,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "tools/bench/lio_bench.hpp"
 #include "tools/bench/selector_bench.hpp"
@@ -30,10 +33,14 @@ constexpr const char* kUsage =
     "[--json] [--no-cache]\n"
     "       lrodom-bench lio --scenario NAME|FILE.yaml [--seed N] [--method lidar|radar|fusion]\n"
     "                        [--tum-out FILE] [--json] [--no-cache]\n"
+    "       lrodom-bench lio --config SENSORS.yaml --pcap FILE --candump FILE\n"
+    "                        [--groundtruth FILE.tum] [--method M] [--tum-out FILE] [--json]\n"
     "Simulates the scenario (or reuses the cached run) and decodes its captures. selector grades\n"
     "the radar ego-velocity, the LiDAR degeneracy decisions and the dynamic-point removal\n"
     "against the simulator's labels; lio runs the whole odometry pipeline (drivers, selector,\n"
-    "filter) in one thread and grades the trajectory against the ground truth.\n";
+    "filter) in one thread and grades the trajectory against the ground truth (the simulator's,\n"
+    "or --groundtruth's on the captures' clock). SENSORS.yaml: an lrodomd configuration's\n"
+    "sensors: section, as lrodom-sim writes beside its captures (lrodomd.yaml).\n";
 
 int usage_error(const std::string& why) {
   std::fprintf(stderr, "lrodom-bench: %s\n%s", why.c_str(), kUsage);
@@ -44,7 +51,7 @@ std::atomic<std::uint64_t> g_allocations{0};
 
 // The options both benches share, and the command's own ones left for it.
 struct CommonOptions {
-  std::string scenario;
+  std::string scenario;  // empty: not given
   std::optional<std::uint64_t> seed;
   bool json = false;
   bool no_cache = false;
@@ -54,13 +61,11 @@ struct CommonOptions {
 // there is none) and returns false when it does not know it. Returns an error message or "".
 template <typename Own>
 std::string parse(int argc, char** argv, CommonOptions& common, Own own) {
-  bool have_scenario = false;
   for (int i = 2; i < argc; ++i) {
     const std::string_view arg = argv[i];
     const char* value = i + 1 < argc ? argv[i + 1] : nullptr;
     if (arg == "--scenario" && value != nullptr) {
       common.scenario = argv[++i];
-      have_scenario = true;
     } else if (arg == "--seed" && value != nullptr) {
       const std::string text = argv[++i];
       char* end = nullptr;
@@ -82,7 +87,7 @@ std::string parse(int argc, char** argv, CommonOptions& common, Own own) {
       if (value != nullptr && error.empty()) ++i;
     }
   }
-  return have_scenario ? "" : "--scenario is required";
+  return "";
 }
 
 int run_selector(int argc, char** argv) {
@@ -103,6 +108,7 @@ int run_selector(int argc, char** argv) {
         return true;
       });
   if (!error.empty()) return usage_error(error);
+  if (common.scenario.empty()) return usage_error("--scenario is required");
   options.scenario = common.scenario;
   options.seed = common.seed;
   options.no_cache = common.no_cache;
@@ -117,13 +123,19 @@ int run_selector(int argc, char** argv) {
 
 int run_lio(int argc, char** argv) {
   lrodom::bench::LioBenchOptions options;
+  lrodom::bench::LioCaptureOptions captures;
   CommonOptions common;
   const std::string error =
       parse(argc, argv, common, [&](std::string_view arg, const char* value, std::string& why) {
         if (value == nullptr) return false;
-        if (arg == "--tum-out") {
-          options.tum_out = value;
-          return true;
+        for (const auto& [name, field] :
+             {std::pair{"--tum-out", &options.tum_out}, std::pair{"--config", &captures.config},
+              std::pair{"--pcap", &captures.pcap}, std::pair{"--candump", &captures.candump},
+              std::pair{"--groundtruth", &captures.groundtruth}}) {
+          if (arg == name) {
+            *field = value;
+            return true;
+          }
         }
         if (arg != "--method") return false;
         const std::string_view method = value;
@@ -140,11 +152,29 @@ int run_lio(int argc, char** argv) {
         return true;
       });
   if (!error.empty()) return usage_error(error);
-  options.scenario = common.scenario;
-  options.seed = common.seed;
-  options.no_cache = common.no_cache;
-  const lrodom::bench::LioFigures figures = lrodom::bench::run_lio_bench(
-      options, [] { return g_allocations.load(std::memory_order_relaxed); });
+  const bool recorded = !captures.config.empty() || !captures.pcap.empty() ||
+                        !captures.candump.empty() || !captures.groundtruth.empty();
+  if (recorded == !common.scenario.empty()) {
+    return usage_error("give either --scenario, or --config, --pcap and --candump");
+  }
+  if (recorded && (captures.config.empty() || captures.pcap.empty() || captures.candump.empty())) {
+    return usage_error("a recorded run needs --config, --pcap and --candump");
+  }
+  if (recorded && (common.seed || common.no_cache)) {
+    return usage_error("--seed and --no-cache are for --scenario");
+  }
+  const auto allocations = [] { return g_allocations.load(std::memory_order_relaxed); };
+  lrodom::bench::LioFigures figures;
+  if (recorded) {
+    captures.method = options.method;
+    captures.tum_out = options.tum_out;
+    figures = lrodom::bench::run_lio_on_captures(captures, allocations);
+  } else {
+    options.scenario = common.scenario;
+    options.seed = common.seed;
+    options.no_cache = common.no_cache;
+    figures = lrodom::bench::run_lio_bench(options, allocations);
+  }
   if (common.json) {
     lrodom::bench::print_json(figures);
   } else {

@@ -119,6 +119,22 @@ TEST_F(LioOnSim, LidarAloneFollowsCleanLidarToo) {
   EXPECT_EQ(f.allocations_per_scan, 0.0);
 }
 
+TEST_F(LioOnSim, RecordedCapturesRunFromTheirSensorConfiguration) {
+  // The same run through the recorded-run entry point: the sensors from the lrodomd.yaml the
+  // simulator wrote, the ground truth from its file. The estimate is stamped on the captures'
+  // clock, 1.7 ms from the truth's at this walking pace: a few millimetres.
+  LioCaptureOptions options;
+  options.config = clean_run_->file("lrodomd.yaml");
+  options.pcap = clean_run_->file("lidar.pcap");
+  options.candump = clean_run_->file("can.log");
+  options.groundtruth = clean_run_->file("groundtruth.tum");
+  const LioFigures f = run_lio_on_captures(options, allocations);
+  ASSERT_TRUE(f.eval.has_value());
+  EXPECT_GE(f.scans, 590u);
+  EXPECT_LT(f.eval->ape_translation_m.rmse, 0.3);
+  EXPECT_EQ(f.allocations_per_scan, 0.0);
+}
+
 TEST_F(LioOnSim, RadarCarriesTheFilterThroughALidarGap) {
   const LioFigures fusion = run(*deleted_, *deleted_run_, core::OdometryMethod::kFusion);
   const LioFigures lidar = run(*deleted_, *deleted_run_, core::OdometryMethod::kLidar);
