@@ -65,6 +65,7 @@ LioFigures run_lio_bench(const LioBenchOptions& options, const AllocationCounter
   const SimulatedRun run = simulate_or_reuse(options.scenario, options.seed, options.no_cache);
   core::PipelineConfig config;
   config.method = options.method;
+  config.lio.use_radar_velocity = options.radar_velocity;
   LioFigures f = evaluate_lio(*run.scenario, run.dir, config, options.tum_out, allocations);
   f.reused_run = run.reused;
   return f;
@@ -183,6 +184,7 @@ LioFigures run_lio_on_captures(const LioCaptureOptions& options,
   const SensorSetup setup = load_sensor_setup(options.config);
   core::PipelineConfig config;
   config.method = options.method;
+  config.lio.use_radar_velocity = options.radar_velocity;
   eval::Trajectory estimate;
   LioFigures f = replay_lio(
       setup, options.pcap, options.candump, config, [](core::TimeNs t) { return t; }, allocations,

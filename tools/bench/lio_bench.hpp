@@ -26,6 +26,9 @@ struct LioBenchOptions {
   core::OdometryMethod method = core::OdometryMethod::kFusion;
   bool no_cache = false;
   std::string tum_out;  // write the estimate here when not empty
+  // false: the radar's velocity is not a measurement (the paper's use of the radar: its static
+  // points only).
+  bool radar_velocity = true;
 };
 
 // A recorded run instead of a scenario: its sensors' configuration (sensor_setup.hpp), its
@@ -37,6 +40,7 @@ struct LioCaptureOptions {
   std::string groundtruth;  // empty: no evaluation
   core::OdometryMethod method = core::OdometryMethod::kFusion;
   std::string tum_out;
+  bool radar_velocity = true;
 };
 
 // Allocations counted by the caller's operator new (the bench binary replaces it); null: not

@@ -2,7 +2,7 @@
 //
 //   lrodom-bench selector --scenario NAME [--seed N] [--mode scan|sector] [--json] [--no-cache]
 //   lrodom-bench lio --scenario NAME [--seed N] [--method lidar|radar|fusion] [--tum-out F]
-//                    [--json] [--no-cache]
+//                    [--no-radar-velocity] [--json] [--no-cache]
 //   lrodom-bench lio --config C --pcap P --candump L [--groundtruth F] [--method M]
 //                    [--tum-out F] [--json]
 //
@@ -32,7 +32,7 @@ constexpr const char* kUsage =
     "usage: lrodom-bench selector --scenario NAME|FILE.yaml [--seed N] [--mode scan|sector] "
     "[--json] [--no-cache]\n"
     "       lrodom-bench lio --scenario NAME|FILE.yaml [--seed N] [--method lidar|radar|fusion]\n"
-    "                        [--tum-out FILE] [--json] [--no-cache]\n"
+    "                        [--tum-out FILE] [--no-radar-velocity] [--json] [--no-cache]\n"
     "       lrodom-bench lio --config SENSORS.yaml --pcap FILE --candump FILE\n"
     "                        [--groundtruth FILE.tum] [--method M] [--tum-out FILE] [--json]\n"
     "Simulates the scenario (or reuses the cached run) and decodes its captures. selector grades\n"
@@ -40,7 +40,9 @@ constexpr const char* kUsage =
     "against the simulator's labels; lio runs the whole odometry pipeline (drivers, selector,\n"
     "filter) in one thread and grades the trajectory against the ground truth (the simulator's,\n"
     "or --groundtruth's on the captures' clock). SENSORS.yaml: an lrodomd configuration's\n"
-    "sensors: section, as lrodom-sim writes beside its captures (lrodomd.yaml).\n";
+    "sensors: section, as lrodom-sim writes beside its captures (lrodomd.yaml).\n"
+    "--no-radar-velocity: the radar's static points only, no Doppler velocity update (the\n"
+    "paper's use of the radar).\n";
 
 int usage_error(const std::string& why) {
   std::fprintf(stderr, "lrodom-bench: %s\n%s", why.c_str(), kUsage);
@@ -57,8 +59,10 @@ struct CommonOptions {
   bool no_cache = false;
 };
 
-// Parses argv[2..]; `own(arg, value)` takes a command's own option and its value (nullptr when
-// there is none) and returns false when it does not know it. Returns an error message or "".
+// Parses argv[2..]; `own(arg, value, why)` takes a command's own option (value: the argument
+// after it, nullptr when there is none) and returns how many arguments it used: 0 when it does
+// not know the option (why: an error message, if it knows what is wrong), 1 for a flag, 2 for
+// an option with its value. Returns an error message or "".
 template <typename Own>
 std::string parse(int argc, char** argv, CommonOptions& common, Own own) {
   for (int i = 2; i < argc; ++i) {
@@ -81,10 +85,11 @@ std::string parse(int argc, char** argv, CommonOptions& common, Own own) {
       common.no_cache = true;
     } else {
       std::string error;
-      if (!own(arg, value, error)) {
+      const int used = own(arg, value, error);
+      if (used == 0) {
         return error.empty() ? "unknown or incomplete argument '" + std::string(arg) + "'" : error;
       }
-      if (value != nullptr && error.empty()) ++i;
+      i += used - 1;
     }
   }
   return "";
@@ -95,7 +100,7 @@ int run_selector(int argc, char** argv) {
   CommonOptions common;
   const std::string error =
       parse(argc, argv, common, [&](std::string_view arg, const char* value, std::string& why) {
-        if (arg != "--mode" || value == nullptr) return false;
+        if (arg != "--mode" || value == nullptr) return 0;
         const std::string_view mode = value;
         if (mode == "scan") {
           options.mode = lrodom::core::SelectorMode::kScan;
@@ -103,9 +108,9 @@ int run_selector(int argc, char** argv) {
           options.mode = lrodom::core::SelectorMode::kSector;
         } else {
           why = "--mode is scan or sector, got '" + std::string(mode) + "'";
-          return false;
+          return 0;
         }
-        return true;
+        return 2;
       });
   if (!error.empty()) return usage_error(error);
   if (common.scenario.empty()) return usage_error("--scenario is required");
@@ -127,17 +132,21 @@ int run_lio(int argc, char** argv) {
   CommonOptions common;
   const std::string error =
       parse(argc, argv, common, [&](std::string_view arg, const char* value, std::string& why) {
-        if (value == nullptr) return false;
+        if (arg == "--no-radar-velocity") {
+          options.radar_velocity = false;
+          return 1;
+        }
+        if (value == nullptr) return 0;
         for (const auto& [name, field] :
              {std::pair{"--tum-out", &options.tum_out}, std::pair{"--config", &captures.config},
               std::pair{"--pcap", &captures.pcap}, std::pair{"--candump", &captures.candump},
               std::pair{"--groundtruth", &captures.groundtruth}}) {
           if (arg == name) {
             *field = value;
-            return true;
+            return 2;
           }
         }
-        if (arg != "--method") return false;
+        if (arg != "--method") return 0;
         const std::string_view method = value;
         if (method == "fusion") {
           options.method = lrodom::core::OdometryMethod::kFusion;
@@ -147,9 +156,9 @@ int run_lio(int argc, char** argv) {
           options.method = lrodom::core::OdometryMethod::kRadar;
         } else {
           why = "--method is lidar, radar or fusion, got '" + std::string(method) + "'";
-          return false;
+          return 0;
         }
-        return true;
+        return 2;
       });
   if (!error.empty()) return usage_error(error);
   const bool recorded = !captures.config.empty() || !captures.pcap.empty() ||
@@ -168,6 +177,7 @@ int run_lio(int argc, char** argv) {
   if (recorded) {
     captures.method = options.method;
     captures.tum_out = options.tum_out;
+    captures.radar_velocity = options.radar_velocity;
     figures = lrodom::bench::run_lio_on_captures(captures, allocations);
   } else {
     options.scenario = common.scenario;
