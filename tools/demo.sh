@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The main job for now: decode the bundled real Velodyne capture (as its product id says, then
-# as the VLP-16 its cadence shows, writing every point to a CSV); then simulate 20 s of the
-# car-park scenario with lrodom-sim and read its LiDAR capture and CAN log back with the same
-# decoders.
+# as the VLP-16 its cadence shows, writing every point to a CSV); then simulate 30 s of the
+# car-park scenario with lrodom-sim, read its LiDAR capture and CAN log back with the same
+# decoders, replay them through the whole odometry pipeline (drivers, radar, selector, filter)
+# and grade its trajectory against the simulator's ground truth with lrodom-eval.
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -11,10 +12,13 @@ launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S "$root" -B "$root/build/release" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   "${launcher[@]}" >/dev/null
-cmake --build "$root/build/release" --target lrodom-inspect lrodom-sim -j"$(nproc)"
+cmake --build "$root/build/release" --target lrodom-inspect lrodom-sim lrodom-bench lrodom-eval \
+  -j"$(nproc)"
 
 inspect="$root/build/release/tools/inspect/lrodom-inspect"
 sim="$root/build/release/tools/sim/lrodom-sim"
+bench="$root/build/release/tools/bench/lrodom-bench"
+grade="$root/build/release/tools/eval/lrodom-eval"
 capture="$root/test/data/hdl32e_real_capture.pcap"
 run() { echo; echo "\$ $*"; "$@"; }
 
@@ -26,6 +30,9 @@ echo "\$ lrodom-inspect pcap test/data/hdl32e_real_capture.pcap --model vlp16 --
 "$inspect" pcap "$capture" --model vlp16 --csv "$root/build/demo-points.csv"
 
 out="$root/build/demo-sim"
-run "$sim" --scenario carpark --duration 20 --out "$out"
+run "$sim" --scenario carpark --duration 30 --out "$out"
 run "$inspect" pcap "$out/lidar.pcap"
 run "$inspect" candump "$out/can.log"
+run "$bench" lio --config "$out/lrodomd.yaml" --pcap "$out/lidar.pcap" --candump "$out/can.log" \
+  --groundtruth "$out/groundtruth.tum" --tum-out "$out/odometry.tum"
+run "$grade" --interpolate --align posyaw "$out/groundtruth.tum" "$out/odometry.tum"

@@ -1,6 +1,8 @@
 #include "tools/eval/alignment.hpp"
 
+#include <Eigen/Geometry>
 #include <Eigen/SVD>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -27,6 +29,22 @@ Similarity align(const Trajectory& estimate, const Trajectory& truth, AlignmentM
   mean_estimate /= static_cast<double>(n);
   mean_truth /= static_cast<double>(n);
 
+  if (mode == AlignmentMode::kPositionYaw) {
+    // The yaw that minimises the squared distances of the centred positions' xy parts:
+    // atan2 of the sums of their cross and dot products (z takes only the translation).
+    double cross = 0.0, dot = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Eigen::Vector3d e = estimate[k].position - mean_estimate;
+      const Eigen::Vector3d t = truth[k].position - mean_truth;
+      cross += e.x() * t.y() - e.y() * t.x();
+      dot += e.x() * t.x() + e.y() * t.y();
+    }
+    Similarity transform;
+    transform.rotation =
+        Eigen::AngleAxisd(std::atan2(cross, dot), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    transform.translation = mean_truth - transform.rotation * mean_estimate;
+    return transform;
+  }
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // truth against estimate
   double estimate_variance = 0.0;
   for (std::size_t k = 0; k < n; ++k) {

@@ -8,7 +8,9 @@
 // too, for an estimate whose scale is not to be graded. Positions alone determine the transform;
 // orientations just go along.
 // On collinear positions (a straight drive) the rotation about the line is undetermined: the
-// aligned positions are still optimal, but the orientation errors then mean nothing.
+// aligned positions are still optimal, but the orientation errors then mean nothing. Position
+// and yaw (kPositionYaw) is the alignment for an odometry whose world frame is levelled by
+// gravity, as lrodom's is: a rotation about z only, which a straight drive still determines.
 
 #include <cstddef>
 
@@ -16,7 +18,7 @@
 
 namespace lrodom::eval {
 
-enum class AlignmentMode { kNone, kSe3, kSim3 };
+enum class AlignmentMode { kNone, kSe3, kSim3, kPositionYaw };
 
 inline constexpr std::size_t kMinPosesToAlign = 3;
 

@@ -15,6 +15,8 @@ const char* alignment_key(AlignmentMode mode) {
       return "se3";
     case AlignmentMode::kSim3:
       return "sim3";
+    case AlignmentMode::kPositionYaw:
+      return "posyaw";
   }
   return "?";
 }
@@ -56,6 +58,9 @@ void print_text(std::ostream& out, const EvalFigures& f) {
       break;
     case AlignmentMode::kSim3:
       out << "alignment: Sim(3), scale " << text_number(f.alignment.scale, 6) << "\n";
+      break;
+    case AlignmentMode::kPositionYaw:
+      out << "alignment: position and yaw\n";
       break;
   }
   const ErrorStatistics& ape = f.ape_translation_m;

@@ -1,6 +1,7 @@
 // lrodom-eval: an estimated trajectory graded against its ground truth, both TUM files.
 //
-//   lrodom-eval [--max-dt S] [--interpolate] [--align se3|sim3|none] [--segment-m M] [--json]
+//   lrodom-eval [--max-dt S] [--interpolate] [--align se3|sim3|posyaw|none] [--segment-m M]
+//               [--json]
 //               GROUNDTRUTH.tum ESTIMATE.tum
 //
 // Exit status: 0 done, 1 a file could not be read or evaluated, 2 bad usage.
@@ -31,7 +32,9 @@ constexpr const char* kUsage =
     "                  poses at most 1 s apart (position linear, orientation slerp); nearest\n"
     "                  within --max-dt where no such pair brackets it\n"
     "  --align MODE    se3 (default): rotate and translate the estimate onto the ground truth\n"
-    "                  (Umeyama, least squares over positions); sim3: scale it too; none\n"
+    "                  (Umeyama, least squares over positions); sim3: scale it too; posyaw:\n"
+    "                  a translation and a rotation about z only, for a gravity-levelled\n"
+    "                  odometry (a straight drive determines it); none\n"
     "  --segment-m M   length of the RPE segments and drift, ground-truth metres (default 10)\n"
     "  --json          print one JSON object instead of text (undefined figures are null)\n"
     "Figures, over the matched poses of the aligned estimate:\n"
@@ -82,10 +85,12 @@ int main(int argc, char** argv) {
         options.alignment = lrodom::eval::AlignmentMode::kSe3;
       } else if (mode == "sim3") {
         options.alignment = lrodom::eval::AlignmentMode::kSim3;
+      } else if (mode == "posyaw") {
+        options.alignment = lrodom::eval::AlignmentMode::kPositionYaw;
       } else if (mode == "none") {
         options.alignment = lrodom::eval::AlignmentMode::kNone;
       } else {
-        return usage_error("--align is se3, sim3 or none, got '" + std::string(mode) + "'");
+        return usage_error("--align is se3, sim3, posyaw or none, got '" + std::string(mode) + "'");
       }
     } else if (arg == "--segment-m" && has_value) {
       const std::optional<double> metres = parse_number(argv[++i]);

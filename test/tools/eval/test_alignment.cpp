@@ -23,6 +23,25 @@ TEST(Alignment, Se3RecoversARigidTransform) {
   EXPECT_EQ(s.scale, 1.0);
 }
 
+TEST(Alignment, PositionYawRecoversAYawAndTranslationEvenOnAStraightLine) {
+  const Eigen::Quaterniond yaw(Eigen::AngleAxisd(-2.1, Eigen::Vector3d::UnitZ()));
+  const Trajectory estimate = test::curve();
+  const Similarity s =
+      align(estimate, test::moved(estimate, yaw, kTranslation), AlignmentMode::kPositionYaw);
+  EXPECT_TRUE(s.rotation.isApprox(yaw.toRotationMatrix(), 1e-12));
+  EXPECT_TRUE(s.translation.isApprox(kTranslation, 1e-12));
+  // A straight drive along x, turned by the yaw: SE(3) may roll about the line, posyaw cannot.
+  Trajectory line;
+  for (int k = 0; k < 20; ++k) {
+    line.push_back(
+        {k * 100'000'000LL, Eigen::Vector3d(0.5 * k, 0.0, 0.0), Eigen::Quaterniond::Identity()});
+  }
+  const Similarity straight =
+      align(line, test::moved(line, yaw, kTranslation), AlignmentMode::kPositionYaw);
+  EXPECT_TRUE(straight.rotation.isApprox(yaw.toRotationMatrix(), 1e-12));
+  EXPECT_TRUE(straight.translation.isApprox(kTranslation, 1e-12));
+}
+
 TEST(Alignment, Sim3RecoversAScale) {
   const Trajectory estimate = test::curve();
   const Trajectory truth = test::moved(estimate, kRotation, kTranslation, 2.5);
