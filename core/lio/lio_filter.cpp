@@ -137,10 +137,8 @@ void LioFilter::add_imu(const ImuSample& s) noexcept {
       init_imu_size_ = keep;
     }
     init_imu_[init_imu_size_++] = s;
-    const ImuSample previous = last_imu_;
     last_imu_ = s;
     have_imu_ = true;
-    (void)previous;
     try_initialize();
     return;
   }

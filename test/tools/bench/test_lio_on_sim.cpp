@@ -75,32 +75,25 @@ LioFigures run(const sim::Scenario& s, const RunDir& dir, core::OdometryMethod m
   return evaluate_lio(s, dir.path(), config, "", allocations);
 }
 
-class LioOnSim : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    clean_ = minute_of_carpark(false).release();
-    clean_run_ = new RunDir(*clean_);
-    deleted_ = minute_of_carpark(true).release();
-    deleted_run_ = new RunDir(*deleted_);
-  }
-  static void TearDownTestSuite() {
-    delete clean_run_;
-    delete clean_;
-    delete deleted_run_;
-    delete deleted_;
-  }
-  static sim::Scenario* clean_;
-  static RunDir* clean_run_;
-  static sim::Scenario* deleted_;
-  static RunDir* deleted_run_;
+// Each run is simulated on first use, once per process (ctest runs each test in its own).
+struct SimulatedMinute {
+  std::unique_ptr<sim::Scenario> scenario;
+  std::unique_ptr<RunDir> run;
 };
-sim::Scenario* LioOnSim::clean_ = nullptr;
-RunDir* LioOnSim::clean_run_ = nullptr;
-sim::Scenario* LioOnSim::deleted_ = nullptr;
-RunDir* LioOnSim::deleted_run_ = nullptr;
 
-TEST_F(LioOnSim, FusionFollowsTheGroundTruthWithoutAllocating) {
-  const LioFigures f = run(*clean_, *clean_run_, core::OdometryMethod::kFusion);
+const SimulatedMinute& minute(bool delete_lidar) {
+  static SimulatedMinute runs[2];
+  SimulatedMinute& m = runs[delete_lidar ? 1 : 0];
+  if (!m.run) {
+    m.scenario = minute_of_carpark(delete_lidar);
+    m.run = std::make_unique<RunDir>(*m.scenario);
+  }
+  return m;
+}
+
+TEST(LioOnSim, FusionFollowsTheGroundTruthWithoutAllocating) {
+  const SimulatedMinute& clean = minute(false);
+  const LioFigures f = run(*clean.scenario, *clean.run, core::OdometryMethod::kFusion);
   EXPECT_GE(f.scans, 590u);
   ASSERT_TRUE(f.eval.has_value());
   EXPECT_GE(f.eval->matched_poses, 580u);
@@ -112,22 +105,24 @@ TEST_F(LioOnSim, FusionFollowsTheGroundTruthWithoutAllocating) {
   EXPECT_EQ(f.allocations_per_scan, 0.0);
 }
 
-TEST_F(LioOnSim, LidarAloneFollowsCleanLidarToo) {
-  const LioFigures f = run(*clean_, *clean_run_, core::OdometryMethod::kLidar);
+TEST(LioOnSim, LidarAloneFollowsCleanLidarToo) {
+  const SimulatedMinute& clean = minute(false);
+  const LioFigures f = run(*clean.scenario, *clean.run, core::OdometryMethod::kLidar);
   ASSERT_TRUE(f.eval.has_value());
   EXPECT_LT(f.eval->ape_translation_m.rmse, 0.3);
   EXPECT_EQ(f.allocations_per_scan, 0.0);
 }
 
-TEST_F(LioOnSim, RecordedCapturesRunFromTheirSensorConfiguration) {
+TEST(LioOnSim, RecordedCapturesRunFromTheirSensorConfiguration) {
   // The same run through the recorded-run entry point: the sensors from the lrodomd.yaml the
   // simulator wrote, the ground truth from its file. The estimate is stamped on the captures'
   // clock, 1.7 ms from the truth's at this walking pace: a few millimetres.
+  const RunDir& run = *minute(false).run;
   LioCaptureOptions options;
-  options.config = clean_run_->file("lrodomd.yaml");
-  options.pcap = clean_run_->file("lidar.pcap");
-  options.candump = clean_run_->file("can.log");
-  options.groundtruth = clean_run_->file("groundtruth.tum");
+  options.config = run.file("lrodomd.yaml");
+  options.pcap = run.file("lidar.pcap");
+  options.candump = run.file("can.log");
+  options.groundtruth = run.file("groundtruth.tum");
   const LioFigures f = run_lio_on_captures(options, allocations);
   ASSERT_TRUE(f.eval.has_value());
   EXPECT_GE(f.scans, 590u);
@@ -135,9 +130,10 @@ TEST_F(LioOnSim, RecordedCapturesRunFromTheirSensorConfiguration) {
   EXPECT_EQ(f.allocations_per_scan, 0.0);
 }
 
-TEST_F(LioOnSim, RadarCarriesTheFilterThroughALidarGap) {
-  const LioFigures fusion = run(*deleted_, *deleted_run_, core::OdometryMethod::kFusion);
-  const LioFigures lidar = run(*deleted_, *deleted_run_, core::OdometryMethod::kLidar);
+TEST(LioOnSim, RadarCarriesTheFilterThroughALidarGap) {
+  const SimulatedMinute& gap = minute(true);
+  const LioFigures fusion = run(*gap.scenario, *gap.run, core::OdometryMethod::kFusion);
+  const LioFigures lidar = run(*gap.scenario, *gap.run, core::OdometryMethod::kLidar);
   ASSERT_TRUE(fusion.eval.has_value());
   ASSERT_TRUE(lidar.eval.has_value());
   // 150 scans fewer than the clean run.
