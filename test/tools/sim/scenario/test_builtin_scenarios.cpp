@@ -62,10 +62,10 @@ double time_near(const Scenario& s, double x, double y, double radius) {
   return -1.0;
 }
 
-TEST(BuiltinScenarios, AreTheSix) {
+TEST(BuiltinScenarios, AreTheSeven) {
   EXPECT_EQ(builtin_scenario_names(),
-            (std::vector<std::string>{"carpark", "carpark-deleted", "garden", "garden-deleted",
-                                      "smoke", "smoke-partial"}));
+            (std::vector<std::string>{"carpark", "carpark-deleted", "carpark-long", "garden",
+                                      "garden-deleted", "smoke", "smoke-partial"}));
 }
 
 TEST(BuiltinScenarios, PathLengthsAndDurations) {
@@ -73,8 +73,8 @@ TEST(BuiltinScenarios, PathLengthsAndDurations) {
     const char* name;
     double min_m, max_m, cruise;
   };
-  for (const Expected& e :
-       {Expected{"carpark", 240, 260, 1.0}, Expected{"garden", 320, 360, 1.2}}) {
+  for (const Expected& e : {Expected{"carpark", 240, 260, 1.0}, Expected{"garden", 320, 360, 1.2},
+                            Expected{"carpark-long", 735, 760, 1.0}}) {
     SCOPED_TRACE(e.name);
     const auto s = load_scenario(e.name);
     const double length = s->trajectory.length_m();
@@ -87,10 +87,15 @@ TEST(BuiltinScenarios, PathLengthsAndDurations) {
 }
 
 TEST(BuiltinScenarios, CarparkLoopIsClosed) {
+  for (const char* name : {"carpark", "carpark-long"}) {
+    SCOPED_TRACE(name);
+    const auto loop = load_scenario(name);
+    EXPECT_LT((loop->trajectory.state(loop->start_ns).position -
+               loop->trajectory.state(loop->end_ns).position)
+                  .norm(),
+              1e-6);
+  }
   const auto s = load_scenario("carpark");
-  const Eigen::Vector3d a = s->trajectory.state(s->start_ns).position;
-  const Eigen::Vector3d b = s->trajectory.state(s->end_ns).position;
-  EXPECT_LT((a - b).norm(), 1e-6);
   EXPECT_GE(s->objects.objects().size(), 4u);  // 3..5 pedestrians and a car
   EXPECT_LE(s->objects.objects().size(), 6u);
 }
