@@ -1,0 +1,77 @@
+// The pipeline's ordering on hand-made streams: the filter starts from the IMU alone when no
+// LiDAR comes (the feed lag), late inputs are counted and dropped, radar cycles pushed out of the
+// ring before being fed are counted, and a scan is processed once the IMU has reached it.
+
+#include <gtest/gtest.h>
+
+#include "core/pipeline/odometry_pipeline.hpp"
+
+namespace {
+
+using namespace lrodom::core;
+
+constexpr TimeNs kStep = 5'000'000;  // 200 Hz
+
+ImuSample still(TimeNs t) {
+  ImuSample s;
+  s.time_ns = t;
+  s.accel_mps2 = {0.0, 0.0, 9.81};
+  return s;
+}
+
+struct Rig {
+  OdometryPipeline pipeline{PipelineConfig{}, Eigen::Isometry3d::Identity(),
+                            Eigen::Isometry3d::Identity()};
+  TimeNs t = 0;
+  void imu_until(TimeNs end) {
+    for (; t <= end; t += kStep) pipeline.add_imu(still(t));
+  }
+};
+
+TEST(OdometryPipeline, WithoutLidarTheFilterRunsFeedLagBehindTheImu) {
+  Rig rig;
+  rig.imu_until(1'200'000'000);
+  // Fed up to 0.9 s: less than the still second the filter needs.
+  EXPECT_FALSE(rig.pipeline.filter().initialized());
+  rig.imu_until(1'400'000'000);
+  ASSERT_TRUE(rig.pipeline.filter().initialized());
+  const PropagatedPose& pose = rig.pipeline.filter().propagated();
+  EXPECT_TRUE(pose.valid);
+  EXPECT_EQ(pose.time_ns, 1'400'000'000 - PipelineConfig{}.feed_lag_ns);
+  // A sample older than the newest is late.
+  rig.pipeline.add_imu(still(rig.t - 50 * kStep));
+  EXPECT_EQ(rig.pipeline.stats().late_imu, 1u);
+}
+
+TEST(OdometryPipeline, RadarCyclesPushedOutUnfedAreCountedAndLateOnesDropped) {
+  Rig rig;
+  RadarScan cycle;  // no targets: its ego-velocity is invalid, which is all this needs
+  for (int k = 0; k < 20; ++k) {
+    cycle.time_ns = k * 50'000'000LL;
+    rig.pipeline.add_radar(cycle);
+  }
+  // The ring holds 17; no IMU has come, so nothing was fed.
+  EXPECT_EQ(rig.pipeline.stats().radar_overwritten, 3u);
+  cycle.time_ns = 10 * 50'000'000LL;
+  rig.pipeline.add_radar(cycle);
+  EXPECT_EQ(rig.pipeline.stats().late_radar, 1u);
+}
+
+TEST(OdometryPipeline, AScanIsProcessedUpToItsEnd) {
+  Rig rig;
+  rig.imu_until(1'600'000'000);
+  LidarScan scan(10);
+  scan.start_ns = 1'400'000'000;
+  scan.end_ns = 1'500'000'000;
+  const LioOutput& out = rig.pipeline.add_lidar(scan);
+  EXPECT_TRUE(out.valid);
+  EXPECT_EQ(out.time_ns, scan.end_ns);
+  EXPECT_EQ(rig.pipeline.filter().propagated().time_ns, scan.end_ns);
+  EXPECT_EQ(rig.pipeline.stats().scans_without_radar, 1u);  // fusion, but no radar yet
+  // A scan that ends before what the lag has fed is reported, not used.
+  scan.start_ns = 1'100'000'000;
+  scan.end_ns = 1'200'000'000;
+  EXPECT_TRUE(rig.pipeline.add_lidar(scan).status & kLioTimeJump);
+}
+
+}  // namespace
