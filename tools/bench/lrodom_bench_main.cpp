@@ -208,6 +208,23 @@ void* operator new[](std::size_t size) { return operator new(size); }
   throw std::bad_alloc();
 }
 void* operator new[](std::size_t size, std::align_val_t al) { return operator new(size, al); }
+// The nothrow forms too (std::stable_sort's buffer uses them), so that every new of this binary
+// pairs with the deletes below.
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return std::malloc(size == 0 ? 1 : size);
+}
+void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept {
+  return operator new(size, tag);
+}
+void* operator new(std::size_t size, std::align_val_t al, const std::nothrow_t&) noexcept {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  const auto a = static_cast<std::size_t>(al);
+  return std::aligned_alloc(a, (size + a - 1) / a * a);
+}
+void* operator new[](std::size_t size, std::align_val_t al, const std::nothrow_t& tag) noexcept {
+  return operator new(size, al, tag);
+}
 // Not inlined, new nor delete: g++ would otherwise see free() meet a new-expression's
 // pointer and warn (-Wmismatched-new-delete), although these operators new are malloc.
 [[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
@@ -220,6 +237,15 @@ void* operator new[](std::size_t size, std::align_val_t al) { return operator ne
 }
 [[gnu::noinline]] void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
 [[gnu::noinline]] void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
+[[gnu::noinline]] void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept {
+  std::free(p);
+}
+[[gnu::noinline]] void operator delete[](void* p, std::align_val_t,
+                                         const std::nothrow_t&) noexcept {
   std::free(p);
 }
 
