@@ -19,11 +19,11 @@ struct LioConfig {
 
   // Iterated update: FAST-LIO2's 4 iterations, stopping when the step is below 1e-3.
   int max_iterations = 4;
+  double convergence = 1e-3;
   // Converged on planes searched where the state has since moved by less than this: no second
   // search (a tenth of the 0.5 m map spacing; 5 mrad moves a point at 10 m by 5 cm).
   double research_distance_m = 0.05;
   double research_angle_rad = 0.005;
-  double convergence = 1e-3;
   // Point-to-plane: 5 neighbours, the farthest within sqrt(5) m, every neighbour within 0.1 m of
   // the fitted plane; FAST-LIO2's weight s = 1 - 0.9 |r| / sqrt(|p_body|) must exceed 0.9.
   std::size_t plane_neighbours = 5;

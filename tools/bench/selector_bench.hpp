@@ -4,10 +4,12 @@
 //
 // Per radar cycle: the ego-velocity estimate against the true radar velocity
 // (labels/radar_cycles.csv, by the header's cycle count).
-// Per LiDAR scan, with the newest radar cycle measured before the scan's end:
-// - degeneracy: the selector's mode (anything but kLidar counts as "LiDAR degraded") against the
-//   scan's `degraded` label; in sector mode also each radar sector's flag against the scan's
-//   radar_sector label (affected fraction above 30 %, the scan rule's threshold);
+// Per LiDAR scan, with the newest radar cycle measured before the scan's end (and the earlier
+// cycles of the selector's dynamic memory):
+// - degeneracy: the selector's mode (kRadar, the whole LiDAR scan left out, counts as "LiDAR
+//   degraded") against the scan's `degraded` label; in sector mode also each radar sector's flag
+//   against the scan's radar_sector label (affected fraction above 30 %, the scan rule's
+//   threshold), a hybrid scan being graded there;
 // - dynamic removal, on the scans the selector gave to the LiDAR alone (kLidar): a point is
 //   dynamic when it lies in a moving object's box at its own firing time (the scenario's
 //   objects, grown by 5 cm for the decoded points' own error). Recall is the share of the dynamic
