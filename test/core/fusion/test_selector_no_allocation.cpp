@@ -6,47 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <array>
-#include <atomic>
 #include <cstdint>
-#include <cstdlib>
-#include <new>
 
 #include "core/fusion/body_motion.hpp"
 #include "core/fusion/input_selector.hpp"
 #include "test/core/fusion/synthetic_scene.hpp"
-
-namespace {
-// Relaxed: only the test's own thread allocates while it reads the count.
-std::atomic<std::uint64_t> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void* operator new(std::size_t size, std::align_val_t al) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  const auto a = static_cast<std::size_t>(al);
-  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size, std::align_val_t al) { return operator new(size, al); }
-// Not inlined: g++ would otherwise see free() meet a new-expression's pointer and warn
-// (-Wmismatched-new-delete), although these operators new are malloc.
-[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete[](void* p) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
-[[gnu::noinline]] void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
+#include "test/support/counting_operator_new.hpp"
 
 namespace {
 
@@ -122,9 +87,9 @@ TEST(SelectorAllocation, NoneOver500Cycles) {
   for (int k = 0; k < 8; ++k) cycle(k);  // warm-up
   modes = {};
   los_modes = {};
-  const std::uint64_t before = g_allocations.load(std::memory_order_relaxed);
+  const std::uint64_t before = lrodom::test::allocations();
   for (int k = 0; k < 500; ++k) cycle(k);
-  const std::uint64_t after = g_allocations.load(std::memory_order_relaxed);
+  const std::uint64_t after = lrodom::test::allocations();
   EXPECT_EQ(after - before, 0u);
   EXPECT_GT(before, 0u);  // the counter does count: building the scene allocated
   // Every output mode was exercised.
