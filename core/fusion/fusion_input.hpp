@@ -6,11 +6,14 @@
 // real-time path.
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <span>
 
+#include "core/common/lidar_point.hpp"
 #include "core/common/time.hpp"
 #include "core/fusion/degeneracy_result.hpp"
 #include "core/radar/ego_velocity.hpp"
@@ -37,6 +40,19 @@ struct FusionPoint {
   // odometry's LiDAR measurement noise".
   Eigen::Matrix3f covariance;
 };
+
+// A LiDAR point as the odometry takes it: as measured, with its firing offset (clamped to the
+// field's range; a scan lasts a tenth of a second).
+inline FusionPoint lidar_fusion_point(const LidarPoint& p) noexcept {
+  FusionPoint fp;
+  fp.position = Eigen::Vector3f{p.x, p.y, p.z};
+  fp.intensity = p.intensity;
+  fp.source = PointSource::kLidar;
+  fp.time_offset_ns = static_cast<std::int32_t>(
+      std::min<std::uint32_t>(p.time_offset_ns, std::numeric_limits<std::int32_t>::max()));
+  fp.covariance.setZero();
+  return fp;
+}
 
 struct FusionStats {
   // From the radar's static/dynamic split.

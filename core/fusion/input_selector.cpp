@@ -278,17 +278,8 @@ void InputSelector::add_dynamic_targets(const RadarScan& radar, const EgoVelocit
 }
 
 void InputSelector::emit_lidar(std::span<const LidarPoint> lidar) noexcept {
-  FusionPoint fp;
-  fp.source = PointSource::kLidar;
-  fp.covariance.setZero();
   for (std::size_t i = 0; i < lidar.size(); ++i) {
-    if (keep_[i] == 0) continue;
-    const LidarPoint& p = lidar[i];
-    fp.position = Eigen::Vector3f{p.x, p.y, p.z};
-    fp.intensity = p.intensity;
-    fp.time_offset_ns = static_cast<std::int32_t>(
-        std::min<std::uint32_t>(p.time_offset_ns, std::numeric_limits<std::int32_t>::max()));
-    out_.push(fp);
+    if (keep_[i] != 0) out_.push(lidar_fusion_point(lidar[i]));
   }
 }
 

@@ -3,15 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/lio/imu_vectors.hpp"
+
 namespace lrodom::core {
 namespace {
-
-Eigen::Vector3d gyro_of(const ImuSample& s) {
-  return {s.gyro_radps[0], s.gyro_radps[1], s.gyro_radps[2]};
-}
-Eigen::Vector3d accel_of(const ImuSample& s) {
-  return {s.accel_mps2[0], s.accel_mps2[1], s.accel_mps2[2]};
-}
 
 // The rotation that levels the body: R maps the body-frame "up" (the specific force's
 // direction at rest) onto the world's z, with no yaw about it.

@@ -13,18 +13,12 @@
 #include "core/fusion/body_motion.hpp"
 #include "core/lio/imu_initializer.hpp"
 #include "core/lio/imu_propagation.hpp"
+#include "core/lio/imu_vectors.hpp"
 #include "core/lio/plane_fit.hpp"
 #include "core/lio/radar_velocity_model.hpp"
 
 namespace lrodom::core {
 namespace {
-
-Eigen::Vector3d gyro_of(const ImuSample& s) {
-  return {s.gyro_radps[0], s.gyro_radps[1], s.gyro_radps[2]};
-}
-Eigen::Vector3d accel_of(const ImuSample& s) {
-  return {s.accel_mps2[0], s.accel_mps2[1], s.accel_mps2[2]};
-}
 
 const LioConfig& validated(const LioConfig& c) {
   const auto fail = [](const char* key, double value, const char* allowed) {

@@ -126,15 +126,8 @@ void OdometryPipeline::input_without_selector(const LidarScan& scan, bool with_l
   in.mode = with_lidar ? FusionMode::kLidar : FusionMode::kRadar;
   input_ = &in;
   if (!with_lidar) return;
-  FusionPoint fp;
-  fp.source = PointSource::kLidar;
-  fp.covariance.setZero();
   for (const LidarPoint& p : scan.points()) {
-    fp.position = Eigen::Vector3f{p.x, p.y, p.z};
-    fp.intensity = p.intensity;
-    fp.time_offset_ns = static_cast<std::int32_t>(
-        std::min<std::uint32_t>(p.time_offset_ns, std::numeric_limits<std::int32_t>::max()));
-    if (!in.push(fp)) break;
+    if (!in.push(lidar_fusion_point(p))) break;
   }
 }
 

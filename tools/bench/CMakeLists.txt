@@ -3,6 +3,7 @@
 find_package(yaml-cpp REQUIRED)
 
 add_library(lrodom_bench STATIC
+  bench_report.cpp
   selector_bench.cpp
   lio_bench.cpp
   sensor_replay.cpp

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "tools/bench/bench_report.hpp"
 #include "tools/bench/sensor_replay.hpp"
 #include "tools/bench/sensor_setup.hpp"
 #include "tools/bench/sim_cache.hpp"
@@ -24,12 +25,6 @@ constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 // allocated up front, but the first scans initialise and build the map).
 constexpr std::size_t kWarmupScans = 10;
 
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return kNan;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
-}
-
 // VmRSS from /proc/self/status, in MiB; 0 when it cannot be read.
 double resident_mib() {
   std::ifstream status("/proc/self/status");
@@ -38,13 +33,6 @@ double resident_mib() {
     if (line.rfind("VmRSS:", 0) == 0) return std::strtod(line.c_str() + 6, nullptr) / 1024.0;
   }
   return 0.0;
-}
-
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", v);
-  return text;
 }
 
 }  // namespace
@@ -159,15 +147,7 @@ std::optional<eval::EvalFigures> grade(const std::string& truth_path,
 LioFigures evaluate_lio(const sim::Scenario& s, const std::string& dir,
                         const core::PipelineConfig& config, const std::string& tum_out,
                         const AllocationCounter& allocations) {
-  SensorSetup setup;
-  setup.replay.lidar.model = core::LidarModel::kVlp16;
-  setup.replay.lidar_port = s.lidar.data_destination.port;
-  setup.replay.can_interface = s.can_interface;
-  setup.replay.radar.base_id = s.radar.config.base_id;
-  setup.replay.radar.latency_ns = s.radar.config.frame_ready_delay_ns;
-  setup.replay.imu.latency_ns = s.imu.frame_ready_delay_ns;
-  setup.body_from_lidar = s.lidar.body_from_lidar;
-  setup.body_from_radar = s.radar.config.radar_in_body;
+  const SensorSetup setup = sensor_setup_of(s);
   eval::Trajectory estimate;
   LioFigures f = replay_lio(
       setup, dir + "/lidar.pcap", dir + "/can.log", config,

@@ -12,7 +12,9 @@
 #include "core/fusion/body_motion.hpp"
 #include "core/fusion/input_selector.hpp"
 #include "core/radar/ego_velocity.hpp"
+#include "tools/bench/bench_report.hpp"
 #include "tools/bench/sensor_replay.hpp"
+#include "tools/bench/sensor_setup.hpp"
 #include "tools/bench/sim_cache.hpp"
 #include "tools/sim/labels/csv_table.hpp"
 
@@ -29,12 +31,6 @@ constexpr float kBoxMargin = 0.05f;
 double elapsed_ms(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since)
       .count();
-}
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return kNan;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
 }
 
 void count(Counts& c, bool truth, bool predicted) {
@@ -178,14 +174,8 @@ SelectorFigures evaluate_selector(const sim::Scenario& s, const std::string& dir
                         cycle_labels.number(i, "radar_vz")};
   }
 
-  ReplayConfig replay_config;
-  replay_config.lidar.model = core::LidarModel::kVlp16;
-  replay_config.lidar_port = s.lidar.data_destination.port;
-  replay_config.can_interface = s.can_interface;
-  replay_config.radar.base_id = s.radar.config.base_id;
-  replay_config.radar.latency_ns = s.radar.config.frame_ready_delay_ns;
-  replay_config.imu.latency_ns = s.imu.frame_ready_delay_ns;
-  SensorReplay replay(dir + "/lidar.pcap", dir + "/can.log", replay_config);
+  const SensorSetup setup = sensor_setup_of(s);
+  SensorReplay replay(dir + "/lidar.pcap", dir + "/can.log", setup.replay);
 
   core::EgoVelocityEstimator estimator{core::EgoVelocityConfig{}};
   const Eigen::Isometry3d& body_from_radar = s.radar.config.radar_in_body;
@@ -312,14 +302,6 @@ namespace {
 
 const char* mode_name(core::SelectorMode mode) {
   return mode == core::SelectorMode::kSector ? "sector" : "scan";
-}
-
-// JSON has no NaN: undefined figures are null.
-std::string json_number(double v) {
-  if (std::isnan(v)) return "null";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", v);
-  return text;
 }
 
 }  // namespace

@@ -202,4 +202,24 @@ SensorSetup load_sensor_setup(const std::string& path) {
   return out;
 }
 
+SensorSetup sensor_setup_of(const sim::Scenario& s) {
+  SensorSetup out;
+  out.replay.lidar.model = core::LidarModel::kVlp16;
+  out.replay.lidar_port = s.lidar.data_destination.port;
+  out.replay.can_interface = s.can_interface;
+  out.replay.radar.base_id = s.radar.config.base_id;
+  out.replay.radar.latency_ns = s.radar.config.frame_ready_delay_ns;
+  out.replay.imu.latency_ns = s.imu.frame_ready_delay_ns;
+  drivers::xsens::MtiCanIds& ids = out.replay.imu.ids;
+  ids.sample_time = s.imu.sample_time_id;
+  ids.group_counter = s.imu.group_counter_id;
+  ids.status_word = s.imu.status_word_id;
+  ids.quaternion = s.imu.quaternion_id;
+  ids.rate_of_turn = s.imu.rate_of_turn_id;
+  ids.acceleration = s.imu.acceleration_id;
+  out.body_from_lidar = s.lidar.body_from_lidar;
+  out.body_from_radar = s.radar.config.radar_in_body;
+  return out;
+}
+
 }  // namespace lrodom::bench

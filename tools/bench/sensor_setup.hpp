@@ -17,6 +17,7 @@
 #include <string>
 
 #include "tools/bench/sensor_replay.hpp"
+#include "tools/sim/scenario/scenario.hpp"
 
 namespace lrodom::bench {
 
@@ -28,5 +29,8 @@ struct SensorSetup {
 
 // Throws std::runtime_error naming the file, the key and what is wrong.
 SensorSetup load_sensor_setup(const std::string& path);
+
+// The same for a simulated run, straight from its scenario.
+SensorSetup sensor_setup_of(const sim::Scenario& scenario);
 
 }  // namespace lrodom::bench
