@@ -6,6 +6,7 @@ add_library(lrodom_core_lio STATIC
   imu_propagation.cpp
   imu_initializer.cpp
   plane_fit.cpp
+  localizability.cpp
   radar_velocity_model.cpp
   lio_filter.cpp)
 target_include_directories(lrodom_core_lio PUBLIC ${PROJECT_SOURCE_DIR})

@@ -6,6 +6,7 @@
 
 #include "core/lio/imu_initializer.hpp"
 #include "core/lio/imu_propagation.hpp"
+#include "core/lio/localizability.hpp"
 #include "core/lio/voxel_downsample.hpp"
 #include "core/lio/voxel_map.hpp"
 
@@ -48,16 +49,27 @@ struct LioConfig {
   bool use_radar_velocity = true;
   double radar_velocity_floor_mps = 0.03;
   double radar_velocity_gate_sq = 11.34;  // chi-square, 3 degrees of freedom, 0.99
+  // The way back. A radar velocity fails the gate either because the cycle is wrong (a large
+  // moving object, such as an oncoming truck, fills the target list and RANSAC locks onto it)
+  // or because the state's velocity is wrong and overconfident. In the first case some of the
+  // cycle's targets still agree with the state's predicted velocity (the static world the
+  // object did not hide); in the second none do. When no more than radar_min_state_support
+  // targets agree (within radar_state_support_mps) for radar_velocity_recovery_s, the state's
+  // velocity covariance is widened to cover the residual and the radar velocity applied.
+  double radar_velocity_recovery_s = 0.5;
+  double radar_state_support_mps = 0.15;  // the ego-velocity estimator's inlier threshold
+  std::size_t radar_min_state_support = 3;
 
   // Robustness.
   double max_imu_gap_s = 0.05;  // a longer gap between samples is reported
   // A larger correction of position or rotation in one iteration is a divergence: rejected.
   double max_position_step_m = 1.0;
   double max_rotation_step_rad = 0.2;
-  // Degenerate geometry: the smallest eigenvalue of the points' position information (1/m^2,
-  // the sum of n n^T / sigma^2) below this says a direction is barely constrained. One LiDAR
-  // point on a plane facing that direction gives 1 / 0.001 = 1000; 20000 is twenty such points.
-  double degenerate_information = 20000.0;
+  // Degenerate geometry (localizability.hpp): directions of the pose that the points do not
+  // determine are reported, and with degeneracy_aware removed from the points' information, so
+  // that the IMU and the radar's velocity carry them instead of spurious LiDAR constraints.
+  LocalizabilityConfig localizability;
+  bool degeneracy_aware = true;
 
   // Initial uncertainties (standard deviations).
   double init_accel_bias_sigma = 0.02;      // m/s^2, about 2 mg

@@ -98,14 +98,18 @@ LioFilter::LioFilter(const LioConfig& config, const Eigen::Isometry3d& body_from
       neighbours_(std::make_unique<MapNeighbour[]>(config.plane_neighbours)),
       neighbour_points_(std::make_unique<Eigen::Vector3f[]>(config.plane_neighbours)),
       planes_(std::make_unique<Plane[]>(config.downsample.max_voxels + config.max_radar_points)),
-      plane_found_(std::make_unique<std::uint8_t[]>(config.downsample.max_voxels +
-                                                    config.max_radar_points)) {
+      plane_found_(
+          std::make_unique<std::uint8_t[]>(config.downsample.max_voxels + config.max_radar_points)),
+      constraints_(std::make_unique<UnitConstraint[]>(config.downsample.max_voxels +
+                                                      config.max_radar_points)) {
   // Every buffer written once, so its pages are resident from the start (see VoxelMap).
   std::fill_n(world_points_.get(), config_.downsample.max_voxels, Eigen::Vector3f::Zero());
   std::fill_n(planes_.get(), config_.downsample.max_voxels + config_.max_radar_points,
               Plane{Eigen::Vector3d::UnitZ(), 0.0});
   std::fill_n(radar_points_.get(), config_.max_radar_points, Eigen::Vector3d::Zero());
   std::fill_n(radar_covariances_.get(), config_.max_radar_points, Eigen::Matrix3d::Zero());
+  std::fill_n(constraints_.get(), config_.downsample.max_voxels + config_.max_radar_points,
+              UnitConstraint::Zero());
 }
 
 void LioFilter::add_imu(const ImuSample& s) noexcept {
@@ -226,7 +230,27 @@ void LioFilter::pose_at(TimeNs t, Eigen::Quaterniond& rotation,
   position = (1.0 - u) * a.position + u * b.position;
 }
 
-void LioFilter::add_radar_velocity(TimeNs t, const EgoVelocity& ego) noexcept {
+std::optional<VelocityPrior> LioFilter::radar_velocity_prior() const noexcept {
+  if (!initialized_) return std::nullopt;
+  const RadarVelocityPrediction predicted =
+      predict_radar_velocity(x_, gyro_of(last_imu_), radar_rotation_, radar_lever_arm_);
+  return VelocityPrior{predicted.velocity,
+                       predicted.jacobian * p_ * predicted.jacobian.transpose()};
+}
+
+std::size_t LioFilter::state_support(const Eigen::Vector3d& v,
+                                     std::span<const RadarPoint> targets) const noexcept {
+  std::size_t agree = 0;
+  for (const RadarPoint& p : targets) {
+    const Eigen::Vector3d u = Eigen::Vector3d(p.x, p.y, p.z).normalized();
+    // A static target: u . v = -v_d (ego_velocity.hpp). NaN fields fail the comparison.
+    agree += std::abs(u.dot(v) + p.radial_speed_mps) < config_.radar_state_support_mps;
+  }
+  return agree;
+}
+
+void LioFilter::add_radar_velocity(TimeNs t, const EgoVelocity& ego,
+                                   std::span<const RadarPoint> targets) noexcept {
   if (!ego.valid() || !ego.velocity.allFinite()) return;
   const Eigen::Vector3d w = have_imu_ ? gyro_of(last_imu_) : Eigen::Vector3d::Zero();
   if (!initialized_) {
@@ -254,11 +278,31 @@ void LioFilter::add_radar_velocity(TimeNs t, const EgoVelocity& ego) noexcept {
   const Eigen::Matrix3d s = h * p_ * h.transpose() + c;
   const Eigen::LDLT<Eigen::Matrix3d> ldlt(s);
   if (ldlt.info() != Eigen::Success) return;
-  if (!(residual.dot(ldlt.solve(residual)) < config_.radar_velocity_gate_sq)) {
+  Eigen::LDLT<Eigen::Matrix3d> gain_ldlt = ldlt;
+  if (residual.dot(ldlt.solve(residual)) < config_.radar_velocity_gate_sq) {
+    velocity_rejected_since_ns_ = -1;
+  } else {
     pending_status_ |= kLioVelocityRejected;
-    return;
+    if (state_support(predicted.velocity, targets) > config_.radar_min_state_support) {
+      velocity_rejected_since_ns_ = -1;  // the cycle is wrong, not the state
+      return;
+    }
+    if (velocity_rejected_since_ns_ < 0) velocity_rejected_since_ns_ = t;
+    if (1e-9 * static_cast<double>(t - velocity_rejected_since_ns_) <
+        config_.radar_velocity_recovery_s) {
+      return;
+    }
+    // The radar's world has disagreed with the state's velocity for longer than a glitch: the
+    // state's velocity covariance was too small to admit the truth. Widen it by the
+    // disagreement (as a world-frame velocity error) and take the measurement.
+    const double spread = residual.squaredNorm() + floor;
+    p_.block<3, 3>(kErrVelocity, kErrVelocity) += spread * Eigen::Matrix3d::Identity();
+    gain_ldlt.compute(h * p_ * h.transpose() + c);
+    if (gain_ldlt.info() != Eigen::Success) return;
+    pending_status_ |= kLioVelocityRecovered;
+    velocity_rejected_since_ns_ = -1;
   }
-  const Eigen::Matrix<double, kErrorDim, 3> k = (ldlt.solve(h * p_)).transpose();
+  const Eigen::Matrix<double, kErrorDim, 3> k = (gain_ldlt.solve(h * p_)).transpose();
   const NavState before = x_;
   x_ = boxplus(x_, -k * residual);
   // Joseph form: stays positive definite over thousands of 20 Hz updates.
@@ -381,6 +425,7 @@ void LioFilter::accumulate(const NavState& x, bool search, Eigen::Matrix<double,
   const std::size_t k = config_.plane_neighbours;
   const std::span<MapNeighbour> found{neighbours_.get(), k};
   std::size_t index = 0;  // the point's slot in planes_ and plane_found_
+  std::size_t used = 0;   // constraints_ filled
   const auto add = [&](const Eigen::Vector3d& p_body, double max_neighbour, double tolerance,
                        const Eigen::Matrix3d* radar_covariance) {
     const std::size_t slot = index++;
@@ -412,6 +457,9 @@ void LioFilter::accumulate(const NavState& x, bool search, Eigen::Matrix<double,
     Eigen::Matrix<double, 6, 1> h;
     h.head<3>() = plane.normal;
     h.tail<3>() = p_body.cross(x.rotation.transpose() * plane.normal);
+    UnitConstraint& unit = constraints_[used++];
+    unit.head<3>() = plane.normal;
+    unit.tail<3>() = h.tail<3>() / std::max(p_body.norm(), 1e-3);
     s.noalias() += h * h.transpose() / variance;
     g.noalias() += h * (r / variance);
     position_information.noalias() += plane.normal * plane.normal.transpose() / variance;
@@ -426,6 +474,12 @@ void LioFilter::accumulate(const NavState& x, bool search, Eigen::Matrix<double,
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(position_information,
                                                            Eigen::EigenvaluesOnly);
   position_information_ = eig.eigenvalues()(0);
+  localizability_ = analyse_localizability(s, {constraints_.get(), used}, config_.localizability);
+  if (config_.degeneracy_aware && localizability_.degenerate_directions > 0) {
+    const Eigen::Matrix<double, 6, 6>& q = localizability_.projector;
+    s = q * s * q;
+    g = q * g;
+  }
 }
 
 void LioFilter::iterate_update() noexcept {
@@ -489,7 +543,7 @@ void LioFilter::iterate_update() noexcept {
   x_.rotation = Eigen::Quaterniond(x_.rotation).normalized().toRotationMatrix();
   p_ = (ErrorCovariance::Identity() - m * s_full) * prior_p;
   p_ = 0.5 * (p_ + p_.transpose());
-  if (position_information_ < config_.degenerate_information) out_.status |= kLioDegenerate;
+  if (localizability_.degenerate_directions > 0) out_.status |= kLioDegenerate;
 }
 
 void LioFilter::update_map() noexcept {
@@ -581,6 +635,8 @@ void LioFilter::fill_output(const FusionInput& input) noexcept {
   out_.effective_points = effective_;
   out_.effective_radar_points = effective_radar_;
   out_.min_position_information = position_information_;
+  out_.degenerate_directions = localizability_.degenerate_directions;
+  out_.position_localizability = localizability_.position;
   out_.map_points = map_.point_count();
 }
 
@@ -594,6 +650,7 @@ void LioFilter::check_finite() noexcept {
   history_size_ = 0;
   effective_ = 0;
   effective_radar_ = 0;
+  localizability_ = Localizability{};
   map_.clear();
   x_ = NavState{};
   p_ = ErrorCovariance::Identity();

@@ -25,12 +25,16 @@
 #include <Eigen/Geometry>
 #include <cstddef>
 #include <memory>
+#include <optional>
+#include <span>
 
 #include "core/common/imu_sample.hpp"
+#include "core/common/radar_scan.hpp"
 #include "core/fusion/fusion_input.hpp"
 #include "core/lio/lio_config.hpp"
 #include "core/lio/lio_output.hpp"
 #include "core/lio/lio_state.hpp"
+#include "core/lio/localizability.hpp"
 #include "core/lio/plane_fit.hpp"
 #include "core/lio/voxel_downsample.hpp"
 #include "core/lio/voxel_map.hpp"
@@ -47,10 +51,15 @@ class LioFilter {
   LioFilter& operator=(const LioFilter&) = delete;
 
   void add_imu(const ImuSample& sample) noexcept;
-  // The radar's own velocity (radar frame) measured at time t.
-  void add_radar_velocity(TimeNs t, const EgoVelocity& ego) noexcept;
+  // The radar's own velocity (radar frame) measured at time t from the cycle's targets.
+  void add_radar_velocity(TimeNs t, const EgoVelocity& ego,
+                          std::span<const RadarPoint> targets) noexcept;
   // One scan from the selector. The result stays valid until the next call.
   const LioOutput& process_scan(const FusionInput& input) noexcept;
+
+  // The radar velocity the state predicts now, with its covariance: the ego-velocity
+  // estimator's prior. None before initialisation.
+  std::optional<VelocityPrior> radar_velocity_prior() const noexcept;
 
   bool initialized() const noexcept { return initialized_; }
   const NavState& state() const noexcept { return x_; }
@@ -70,6 +79,9 @@ class LioFilter {
   // Propagates from time_ns_ to t holding the rates and forces `gyro`, `accel`.
   void propagate_to(TimeNs t, const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel) noexcept;
   void record_pose() noexcept;
+  // How many targets agree with the radar velocity v the state predicts (radar frame).
+  std::size_t state_support(const Eigen::Vector3d& v,
+                            std::span<const RadarPoint> targets) const noexcept;
   // The last history pose at or before t (the first when t precedes them all).
   std::size_t history_index_at(TimeNs t) const noexcept;
   // The pose at t from the history (interpolated; held past its ends).
@@ -105,6 +117,9 @@ class LioFilter {
   bool imu_since_scan_ = false;
   double imu_interval_s_ = 0.005;  // the last IMU step
   TimeNs last_scan_end_ns_ = 0;
+  // The first radar velocity of the current run of gate failures with no support for the
+  // state (see LioConfig::radar_velocity_recovery_s); -1: none.
+  TimeNs velocity_rejected_since_ns_ = -1;
 
   // Before initialisation: the recent IMU samples and radar body velocities.
   std::unique_ptr<ImuSample[]> init_imu_;
@@ -133,6 +148,9 @@ class LioFilter {
   // Per point (LiDAR then radar): the plane of the last search, and whether it had one.
   std::unique_ptr<Plane[]> planes_;
   std::unique_ptr<std::uint8_t[]> plane_found_;
+  // The constraints of the points used in the last pass, for the localisability analysis.
+  std::unique_ptr<UnitConstraint[]> constraints_;
+  Localizability localizability_;
 
   LioOutput out_;
   PropagatedPose propagated_;

@@ -13,17 +13,18 @@ namespace lrodom::core {
 
 // Bits of LioOutput::status: what went wrong or was noteworthy this scan (0: a clean update).
 enum LioStatus : std::uint32_t {
-  kLioInitializing = 1u << 0,      // no state yet: waiting for a still window (or the radar)
-  kLioImuGap = 1u << 1,            // a gap between IMU samples beyond max_imu_gap_s
-  kLioTimeJump = 1u << 2,          // an IMU sample or scan older than the filter's time, dropped
-  kLioFewPoints = 1u << 3,         // fewer effective points than min_effective_points: no update
-  kLioUpdateRejected = 1u << 4,    // the update diverged or stepped too far: undone
-  kLioDegenerate = 1u << 5,        // the points constrain some position direction poorly
-  kLioReinitialized = 1u << 6,     // the state went non-finite and was started again
-  kLioVelocityRejected = 1u << 7,  // a radar velocity failed the chi-square gate
-  kLioMapRefused = 1u << 8,        // the map was full and refused new voxels
-  kLioNoImu = 1u << 9,             // no IMU sample since the last scan
-  kLioBadImu = 1u << 10,           // an IMU sample with a non-finite value, dropped
+  kLioInitializing = 1u << 0,        // no state yet: waiting for a still window (or the radar)
+  kLioImuGap = 1u << 1,              // a gap between IMU samples beyond max_imu_gap_s
+  kLioTimeJump = 1u << 2,            // an IMU sample or scan older than the filter's time, dropped
+  kLioFewPoints = 1u << 3,           // fewer effective points than min_effective_points: no update
+  kLioUpdateRejected = 1u << 4,      // the update diverged or stepped too far: undone
+  kLioDegenerate = 1u << 5,          // the points leave some direction of the pose undetermined
+  kLioReinitialized = 1u << 6,       // the state went non-finite and was started again
+  kLioVelocityRejected = 1u << 7,    // a radar velocity failed the chi-square gate
+  kLioMapRefused = 1u << 8,          // the map was full and refused new voxels
+  kLioNoImu = 1u << 9,               // no IMU sample since the last scan
+  kLioBadImu = 1u << 10,             // an IMU sample with a non-finite value, dropped
+  kLioVelocityRecovered = 1u << 11,  // no radar target supported the state's velocity: reset
 };
 
 struct LioOutput {
@@ -48,6 +49,11 @@ struct LioOutput {
   std::uint32_t velocity_updates = 0;     // radar velocities used since the last scan
   std::uint32_t status = 0;               // LioStatus bits
   double min_position_information = 0.0;  // smallest eigenvalue, 1/m^2
+  // Directions of the pose (position and rotation) that the points left unconstrained this scan
+  // (0..6): the IMU and the radar carried them.
+  std::uint32_t degenerate_directions = 0;
+  // Localisability along the position block's eigenvectors, smallest information first.
+  Eigen::Vector3d position_localizability = Eigen::Vector3d::Zero();
   std::size_t map_points = 0;
   MapInsertStats map_insert;
 };

@@ -43,6 +43,8 @@ OdometryPipeline::OdometryPipeline(const PipelineConfig& config,
       estimator_(config.ego_velocity),
       selector_(selector_config(config), body_from_lidar, body_from_radar),
       filter_(lio_config(config), body_from_lidar, body_from_radar),
+      use_radar_prior_(config.radar_velocity_prior && config.method == OdometryMethod::kFusion &&
+                       config.lio.use_radar_velocity),
       lidar_input_(std::make_unique<FusionInput>(config.selector.max_lidar_points, 1)),
       imu_(std::make_unique<ImuSample[]>(imu_capacity(config))) {}
 
@@ -76,7 +78,8 @@ void OdometryPipeline::add_radar(const RadarScan& scan) noexcept {
   RadarCycle& c = radar_[radar_next_];
   if (radar_count_ == kRadarCycles && !c.fed) ++stats_.radar_overwritten;
   c.scan = scan;
-  c.ego = estimator_.estimate(c.scan, c.split);
+  c.ego = EgoVelocity{};  // estimated when fed, with the filter's prediction at its time
+  c.split.clear();
   c.fed = false;
   radar_next_ = (radar_next_ + 1) % kRadarCycles;
   radar_count_ = std::min(radar_count_ + 1, kRadarCycles);
@@ -100,8 +103,13 @@ void OdometryPipeline::feed_until(TimeNs t) noexcept {
       last_imu_fed_ns_ = imu_[imu_fed_].time_ns;
       ++imu_fed_;
     } else {
+      const std::optional<VelocityPrior> prior =
+          use_radar_prior_ ? filter_.radar_velocity_prior() : std::nullopt;
+      next_radar->ego =
+          estimator_.estimate(next_radar->scan, next_radar->split, prior ? &*prior : nullptr);
       if (config_.method != OdometryMethod::kLidar) {
-        filter_.add_radar_velocity(next_radar->scan.time_ns, next_radar->ego);
+        filter_.add_radar_velocity(next_radar->scan.time_ns, next_radar->ego,
+                                   {next_radar->scan.points.data(), next_radar->scan.count});
       }
       next_radar->fed = true;
     }

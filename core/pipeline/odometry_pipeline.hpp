@@ -52,6 +52,12 @@ struct PipelineConfig {
   // A radar cycle older than this at a scan's end is not used for it (a silent radar): the scan
   // goes on as if there were no radar. Three cycles at 20 Hz.
   TimeNs max_radar_age_ns = 150'000'000;
+  // The filter's predicted radar velocity as the ego-velocity estimator's prior. Used only in
+  // kFusion with the radar velocity on, where the prediction holds the LiDAR's and the
+  // Doppler's evidence: in kRadar it is the radar's own past, and without the Doppler the
+  // LiDAR's velocity alone, which drifts along a degenerate axis; either would only confirm
+  // itself. Measured on `tunnel` and `tunnel-smoke` (README).
+  bool radar_velocity_prior = true;
 };
 
 struct PipelineStats {
@@ -76,7 +82,9 @@ class OdometryPipeline {
   OdometryPipeline& operator=(const OdometryPipeline&) = delete;
 
   void add_imu(const ImuSample& sample) noexcept;
-  // Estimates the cycle's ego-velocity now (it depends on the cycle alone).
+  // Stores the cycle; its ego-velocity is estimated when the filter reaches its time, with the
+  // filter's predicted radar velocity as the prior (so that a truck filling the target list is
+  // not taken for the static world).
   void add_radar(const RadarScan& scan) noexcept;
   // One scan; the IMU must have reached scan.end_ns. The result stays valid until the next call.
   const LioOutput& add_lidar(const LidarScan& scan) noexcept;
@@ -90,7 +98,7 @@ class OdometryPipeline {
     RadarScan scan;
     EgoVelocity ego;
     RadarSplit split;
-    bool fed = false;  // its velocity has gone to the filter
+    bool fed = false;  // estimated (with the filter's prior) and its velocity given to the filter
   };
   // Feeds the filter, in time order, the IMU samples and radar velocities up to t.
   void feed_until(TimeNs t) noexcept;
@@ -106,6 +114,7 @@ class OdometryPipeline {
   EgoVelocityEstimator estimator_;
   InputSelector selector_;
   LioFilter filter_;
+  bool use_radar_prior_;  // radar_velocity_prior, where it applies
   std::unique_ptr<FusionInput> lidar_input_;  // kLidar's own input
   const FusionInput* input_ = nullptr;        // the last scan's, the selector's or kLidar's
 

@@ -1,5 +1,6 @@
 #include "core/radar/ego_velocity.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
@@ -46,7 +47,8 @@ EgoVelocityEstimator::EgoVelocityEstimator(const EgoVelocityConfig& config)
       iterations_(validated_iterations(config)),
       generator_(config.seed) {}
 
-EgoVelocity EgoVelocityEstimator::estimate(const RadarScan& scan, RadarSplit& split) noexcept {
+EgoVelocity EgoVelocityEstimator::estimate(const RadarScan& scan, RadarSplit& split,
+                                           const VelocityPrior* prior) noexcept {
   split.clear();
   const std::size_t total = std::min<std::size_t>(scan.count, RadarScan::kCapacity);
   const std::size_t n = gate(scan);
@@ -70,6 +72,23 @@ EgoVelocity EgoVelocityEstimator::estimate(const RadarScan& scan, RadarSplit& sp
 
   std::size_t best_count = 0;
   Eigen::Vector3d best_velocity = Eigen::Vector3d::Zero();
+  // The best hypothesis inside the prior's gate, the prior itself to begin with.
+  std::size_t prior_best_count = 0;
+  Eigen::Vector3d prior_best_velocity = Eigen::Vector3d::Zero();
+  Eigen::LDLT<Eigen::Matrix3d> prior_gate;
+  if (prior != nullptr) {
+    const double floor = config_.inlier_threshold_mps * config_.inlier_threshold_mps;
+    prior_gate.compute(prior->covariance + floor * Eigen::Matrix3d::Identity());
+    if (prior_gate.info() != Eigen::Success || !prior->velocity.allFinite()) prior = nullptr;
+  }
+  const auto inside_prior = [&](const Eigen::Vector3d& v) {
+    const Eigen::Vector3d d = v - prior->velocity;
+    return d.dot(prior_gate.solve(d)) < config_.prior_gate_sq;
+  };
+  if (prior != nullptr) {
+    prior_best_velocity = prior->velocity;
+    prior_best_count = count_inliers(prior->velocity, n);
+  }
   bool usable_sample = false;
   for (std::size_t iteration = 0; iteration < iterations_; ++iteration) {
     std::size_t picked[3];
@@ -85,11 +104,21 @@ EgoVelocity EgoVelocityEstimator::estimate(const RadarScan& scan, RadarSplit& sp
     usable_sample = true;
     const Eigen::Vector3d v = a.inverse() * b;
     const std::size_t count = count_inliers(v, n);
+    if (prior != nullptr && count > prior_best_count && inside_prior(v)) {
+      prior_best_count = count;
+      prior_best_velocity = v;
+    }
     if (count > best_count) {
       best_count = count;
       best_velocity = v;
       if (count == n) break;  // nothing can beat all of them
     }
+  }
+  const bool from_prior = prior != nullptr && prior_best_count >= config_.min_prior_inliers &&
+                          !inside_prior(best_velocity);
+  if (from_prior) {
+    usable_sample = true;
+    best_velocity = prior_best_velocity;
   }
   if (!usable_sample) {
     result.status = EgoVelocityStatus::kIllConditioned;
@@ -101,6 +130,7 @@ EgoVelocity EgoVelocityEstimator::estimate(const RadarScan& scan, RadarSplit& sp
     return result;
   }
   result = fit_inliers(n);
+  result.from_prior = from_prior;
   if (result.valid()) label(scan, n, split);
   return result;
 }

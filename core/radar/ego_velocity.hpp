@@ -41,9 +41,19 @@ struct EgoVelocity {
   // Targets that agree with the estimate (the static set when valid; for kUncertain and
   // kIllConditioned those of the rejected fit; for kTooFewTargets the best RANSAC count, if any).
   std::uint16_t inliers = 0;
+  // The prior, not RANSAC's most-supported hypothesis, decided the inliers (see
+  // EgoVelocityConfig::min_prior_inliers).
+  bool from_prior = false;
   bool valid() const noexcept {
     return status == EgoVelocityStatus::kValid || status == EgoVelocityStatus::kZeroVelocity;
   }
+};
+
+// What the radar's velocity is expected to be (radar frame), and how sure that is: the
+// odometry's prediction.
+struct VelocityPrior {
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
 };
 
 // Indices into RadarScan::points, in scan order. Every target of the scan is counted exactly
@@ -91,9 +101,11 @@ class EgoVelocityEstimator {
   // nearly coplanar are skipped but count), keeping the first hypothesis with the most inliers;
   // stops early when all targets agree. Fewer than 4 inliers: kTooFewTargets; no usable sample
   // at all: kIllConditioned. Then least squares over the inliers with the checks above.
+  // With a prior, hypotheses inside its gate take precedence (EgoVelocityConfig's prior keys).
   // Static = inliers; dynamic = the other gated targets with snr_db >= min_dynamic_snr_db;
   // clutter = the rest.
-  EgoVelocity estimate(const RadarScan& scan, RadarSplit& split) noexcept;
+  EgoVelocity estimate(const RadarScan& scan, RadarSplit& split,
+                       const VelocityPrior* prior = nullptr) noexcept;
 
   std::size_t iterations() const noexcept { return iterations_; }
   const EgoVelocityConfig& config() const noexcept { return config_; }

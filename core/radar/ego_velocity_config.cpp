@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/common/radar_scan.hpp"
+
 namespace lrodom::core {
 namespace {
 
@@ -67,6 +69,11 @@ void validate(const EgoVelocityConfig& c) {
   }
   require(!std::isnan(c.min_dynamic_snr_db), "min_dynamic_snr_db", c.min_dynamic_snr_db,
           "not a number (dB)");
+  require(c.prior_gate_sq > 0.0, "prior_gate_sq", c.prior_gate_sq,
+          "not a chi-square bound (> 0; inf turns the prior off)");
+  // The fit needs 4 inliers (one more than the 3 unknowns, for its noise).
+  require(c.min_prior_inliers >= 4 && c.min_prior_inliers <= RadarScan::kCapacity,
+          "min_prior_inliers", static_cast<double>(c.min_prior_inliers), "outside 4..256");
 }
 
 }  // namespace lrodom::core

@@ -41,6 +41,14 @@ struct EgoVelocityConfig {
   // targets feed the removal of LiDAR points, where a false one costs real points, so the bar is
   // 5 dB above the gate's. Not in reve, which keeps no dynamic set.
   double min_dynamic_snr_db = 10.0;
+  // With a prior (the odometry's predicted radar velocity): when RANSAC's winner lies outside
+  // the prior's chi-square gate (prior covariance plus inlier_threshold_mps^2), the best
+  // hypothesis inside it wins instead, the prior itself among them, if it has at least
+  // min_prior_inliers inliers. A large moving object that fills the target list (an oncoming
+  // truck in a tunnel: 115 of 124 targets) then no longer passes for the static world. Not in
+  // reve, which has no prior.
+  double prior_gate_sq = 11.34;  // chi-square, 3 degrees of freedom, 0.99
+  std::size_t min_prior_inliers = 6;
   // Seed of the RANSAC generator: the same seed and input sequence give the same output.
   std::uint64_t seed = 1;
 };

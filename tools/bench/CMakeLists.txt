@@ -6,6 +6,7 @@ add_library(lrodom_bench STATIC
   bench_report.cpp
   selector_bench.cpp
   lio_bench.cpp
+  scan_log.cpp
   sensor_replay.cpp
   sensor_setup.cpp
   sim_cache.cpp)

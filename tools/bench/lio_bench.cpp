@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "tools/bench/bench_report.hpp"
+#include "tools/bench/scan_log.hpp"
 #include "tools/bench/sensor_replay.hpp"
 #include "tools/bench/sensor_setup.hpp"
 #include "tools/bench/sim_cache.hpp"
@@ -54,7 +55,8 @@ LioFigures run_lio_bench(const LioBenchOptions& options, const AllocationCounter
   core::PipelineConfig config;
   config.method = options.method;
   config.lio.use_radar_velocity = options.radar_velocity;
-  LioFigures f = evaluate_lio(*run.scenario, run.dir, config, options.tum_out, allocations);
+  LioFigures f =
+      evaluate_lio(*run.scenario, run.dir, config, options.tum_out, allocations, options.scans_csv);
   f.reused_run = run.reused;
   return f;
 }
@@ -67,7 +69,8 @@ namespace {
 template <typename OutputTime>
 LioFigures replay_lio(const SensorSetup& setup, const std::string& pcap, const std::string& candump,
                       const core::PipelineConfig& config, OutputTime output_time,
-                      const AllocationCounter& allocations, eval::Trajectory& estimate) {
+                      const AllocationCounter& allocations, eval::Trajectory& estimate,
+                      ScanLog& log) {
   LioFigures f;
   f.method = config.method;
   SensorReplay replay(pcap, candump, setup.replay);
@@ -110,6 +113,7 @@ LioFigures replay_lio(const SensorSetup& setup, const std::string& pcap, const s
     f.scans_few_points += (out.status & core::kLioFewPoints) != 0;
     f.scans_rejected += (out.status & core::kLioUpdateRejected) != 0;
     f.scans_degenerate += (out.status & core::kLioDegenerate) != 0;
+    log.write(output_time(out.time_ns), out);
     if (!out.valid) continue;
     times_ms.push_back(ms);
     estimate.push_back({output_time(out.time_ns), out.position, out.orientation});
@@ -146,12 +150,13 @@ std::optional<eval::EvalFigures> grade(const std::string& truth_path,
 
 LioFigures evaluate_lio(const sim::Scenario& s, const std::string& dir,
                         const core::PipelineConfig& config, const std::string& tum_out,
-                        const AllocationCounter& allocations) {
+                        const AllocationCounter& allocations, const std::string& scans_csv) {
   const SensorSetup setup = sensor_setup_of(s);
   eval::Trajectory estimate;
+  ScanLog log(scans_csv);
   LioFigures f = replay_lio(
       setup, dir + "/lidar.pcap", dir + "/can.log", config,
-      [&](core::TimeNs t) { return s.lidar.sim.clock.to_true(t); }, allocations, estimate);
+      [&](core::TimeNs t) { return s.lidar.sim.clock.to_true(t); }, allocations, estimate, log);
   f.scenario = s.name;
   f.seed = s.seed;
   write_estimate(tum_out, estimate);
@@ -166,9 +171,10 @@ LioFigures run_lio_on_captures(const LioCaptureOptions& options,
   config.method = options.method;
   config.lio.use_radar_velocity = options.radar_velocity;
   eval::Trajectory estimate;
+  ScanLog log(options.scans_csv);
   LioFigures f = replay_lio(
       setup, options.pcap, options.candump, config, [](core::TimeNs t) { return t; }, allocations,
-      estimate);
+      estimate, log);
   f.scenario = options.pcap;
   write_estimate(options.tum_out, estimate);
   if (!options.groundtruth.empty()) f.eval = grade(options.groundtruth, estimate);

@@ -25,7 +25,8 @@ struct LioBenchOptions {
   std::optional<std::uint64_t> seed;
   core::OdometryMethod method = core::OdometryMethod::kFusion;
   bool no_cache = false;
-  std::string tum_out;  // write the estimate here when not empty
+  std::string tum_out;    // write the estimate here when not empty
+  std::string scans_csv;  // write one row per scan here when not empty (scan_log.hpp)
   // false: the radar's velocity is not a measurement (the paper's use of the radar: its static
   // points only).
   bool radar_velocity = true;
@@ -40,6 +41,7 @@ struct LioCaptureOptions {
   std::string groundtruth;  // empty: no evaluation
   core::OdometryMethod method = core::OdometryMethod::kFusion;
   std::string tum_out;
+  std::string scans_csv;
   bool radar_velocity = true;
 };
 
@@ -77,10 +79,10 @@ LioFigures run_lio_on_captures(const LioCaptureOptions& options,
                                const AllocationCounter& allocations);
 
 // Runs the odometry over the run in run_dir (written by sim::run_scenario for `scenario`).
-// tum_out: where to write the estimate, or empty.
+// tum_out, scans_csv: where to write the estimate and the per-scan log, or empty.
 LioFigures evaluate_lio(const sim::Scenario& scenario, const std::string& run_dir,
                         const core::PipelineConfig& config, const std::string& tum_out,
-                        const AllocationCounter& allocations);
+                        const AllocationCounter& allocations, const std::string& scans_csv = "");
 
 const char* method_name(core::OdometryMethod method);
 void print_text(const LioFigures& f);

@@ -32,9 +32,11 @@ constexpr const char* kUsage =
     "usage: lrodom-bench selector --scenario NAME|FILE.yaml [--seed N] [--mode scan|sector] "
     "[--json] [--no-cache]\n"
     "       lrodom-bench lio --scenario NAME|FILE.yaml [--seed N] [--method lidar|radar|fusion]\n"
-    "                        [--tum-out FILE] [--no-radar-velocity] [--json] [--no-cache]\n"
+    "                        [--tum-out FILE] [--scans-csv FILE] [--no-radar-velocity] [--json]\n"
+    "                        [--no-cache]\n"
     "       lrodom-bench lio --config SENSORS.yaml --pcap FILE --candump FILE\n"
-    "                        [--groundtruth FILE.tum] [--method M] [--tum-out FILE] [--json]\n"
+    "                        [--groundtruth FILE.tum] [--method M] [--tum-out FILE]\n"
+    "                        [--scans-csv FILE] [--json]\n"
     "Simulates the scenario (or reuses the cached run) and decodes its captures. selector grades\n"
     "the radar ego-velocity, the LiDAR degeneracy decisions and the dynamic-point removal\n"
     "against the simulator's labels; lio runs the whole odometry pipeline (drivers, selector,\n"
@@ -42,7 +44,9 @@ constexpr const char* kUsage =
     "or --groundtruth's on the captures' clock). SENSORS.yaml: an lrodomd configuration's\n"
     "sensors: section, as lrodom-sim writes beside its captures (lrodomd.yaml).\n"
     "--no-radar-velocity: the radar's static points only, no Doppler velocity update (the\n"
-    "paper's use of the radar).\n";
+    "paper's use of the radar). --scans-csv: one row per scan of the odometry's report\n"
+    "(statuses, velocity updates, the points' smallest position information, the degenerate\n"
+    "directions, the body velocity).\n";
 
 int usage_error(const std::string& why) {
   std::fprintf(stderr, "lrodom-bench: %s\n%s", why.c_str(), kUsage);
@@ -138,7 +142,8 @@ int run_lio(int argc, char** argv) {
         }
         if (value == nullptr) return 0;
         for (const auto& [name, field] :
-             {std::pair{"--tum-out", &options.tum_out}, std::pair{"--config", &captures.config},
+             {std::pair{"--tum-out", &options.tum_out},
+              std::pair{"--scans-csv", &options.scans_csv}, std::pair{"--config", &captures.config},
               std::pair{"--pcap", &captures.pcap}, std::pair{"--candump", &captures.candump},
               std::pair{"--groundtruth", &captures.groundtruth}}) {
           if (arg == name) {
@@ -177,6 +182,7 @@ int run_lio(int argc, char** argv) {
   if (recorded) {
     captures.method = options.method;
     captures.tum_out = options.tum_out;
+    captures.scans_csv = options.scans_csv;
     captures.radar_velocity = options.radar_velocity;
     figures = lrodom::bench::run_lio_on_captures(captures, allocations);
   } else {

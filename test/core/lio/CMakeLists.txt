@@ -3,7 +3,8 @@ add_executable(test_core_lio
   test_voxel_downsample.cpp
   test_lio_models.cpp
   test_imu_initializer.cpp
-  test_lio_filter.cpp)
+  test_lio_filter.cpp
+  test_localizability.cpp)
 target_link_libraries(test_core_lio PRIVATE lrodom_core_lio GTest::gtest_main)
 lrodom_target_warnings(test_core_lio)
 gtest_discover_tests(test_core_lio DISCOVERY_MODE PRE_TEST

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <vector>
 
 #include "core/lio/lio_filter.hpp"
 
@@ -130,16 +131,82 @@ TEST(LioFilter, RadarVelocityIsUsedAndItsOutliersGated) {
   EgoVelocity zero;
   zero.status = EgoVelocityStatus::kValid;
   zero.covariance = Eigen::Matrix3d::Identity() * 1e-4;
-  rig.filter.add_radar_velocity(rig.t, zero);
+  rig.filter.add_radar_velocity(rig.t, zero, {});
   EXPECT_LT(rig.filter.covariance()(kErrVelocity, kErrVelocity), before);
   EgoVelocity fast = zero;
   fast.velocity = {5.0, 0.0, 0.0};
-  rig.filter.add_radar_velocity(rig.t, fast);
+  rig.filter.add_radar_velocity(rig.t, fast, {});
   EXPECT_LT(rig.filter.state().velocity.norm(), 1e-3);
   room_scan(rig.input, Eigen::Vector3f::Zero(), false, rig.t - 100'000'000, rig.t);
   const LioOutput& out = rig.filter.process_scan(rig.input);
   EXPECT_TRUE(out.status & kLioVelocityRejected);
   EXPECT_EQ(out.velocity_updates, 1u);
+}
+
+// Targets straight ahead of the radar with radial speed v_d: static ones say the radar moves
+// at -v_d along x.
+std::vector<RadarPoint> targets_ahead(float radial_speed, int count) {
+  std::vector<RadarPoint> t(static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i) {
+    const float y = 0.5f * static_cast<float>(i - count / 2);
+    t[static_cast<std::size_t>(i)] = RadarPoint{
+        20.0f, y,    0.0f, 20.0f, 0.0f, 0.0f, radial_speed * 20.0f / std::hypot(20.0f, y),
+        0.0f,  20.0f};
+  }
+  return t;
+}
+
+// A confident radar velocity of `speed` straight ahead.
+EgoVelocity forward_at(double speed) {
+  EgoVelocity ego;
+  ego.status = EgoVelocityStatus::kValid;
+  ego.covariance = Eigen::Matrix3d::Identity() * 1e-4;
+  ego.velocity = {speed, 0.0, 0.0};
+  return ego;
+}
+
+TEST(LioFilter, RejectedRadarVelocitiesHaveAWayBackWhenNoTargetSupportsTheState) {
+  // Still start (velocity sigma 0.01 m/s), then every radar cycle says 5 m/s forward and no
+  // target agrees with standing still: after radar_velocity_recovery_s the state gives way.
+  Rig rig;
+  rig.imu_until(1'100'000'000);
+  const EgoVelocity fast = forward_at(5.0);
+  const std::vector<RadarPoint> moving_world = targets_ahead(-5.0f, 20);
+  for (int cycle = 0; cycle < 8; ++cycle) {  // 0.4 s: not yet
+    rig.imu_until(rig.t + 50'000'000);
+    rig.filter.add_radar_velocity(rig.t, fast, moving_world);
+  }
+  EXPECT_LT(rig.filter.state().velocity.norm(), 0.05);
+  for (int cycle = 0; cycle < 4; ++cycle) {
+    rig.imu_until(rig.t + 50'000'000);
+    rig.filter.add_radar_velocity(rig.t, fast, moving_world);
+  }
+  room_scan(rig.input, Eigen::Vector3f::Zero(), false, rig.t - 100'000'000, rig.t);
+  const std::uint32_t status = rig.filter.process_scan(rig.input).status;
+  EXPECT_TRUE(status & kLioVelocityRecovered);
+  EXPECT_GT(rig.filter.covariance()(kErrVelocity, kErrVelocity), 0.0);
+  // The radar's 5 m/s, less what the room (which says the vehicle has not moved) held back.
+  EXPECT_GT(rig.filter.state().velocity.x(), 2.0);
+}
+
+TEST(LioFilter, AMovingObjectFillingTheRadarDoesNotOverrideTheState) {
+  // The same wrong velocity for a whole second, but half the targets (the static world beside
+  // the object) agree with standing still: the cycles are wrong, the state is kept.
+  Rig rig;
+  rig.imu_until(1'100'000'000);
+  const EgoVelocity locked = forward_at(5.0);
+  std::vector<RadarPoint> targets = targets_ahead(-5.0f, 20);
+  const std::vector<RadarPoint> still_world = targets_ahead(0.0f, 10);
+  targets.insert(targets.end(), still_world.begin(), still_world.end());
+  for (int cycle = 0; cycle < 20; ++cycle) {
+    rig.imu_until(rig.t + 50'000'000);
+    rig.filter.add_radar_velocity(rig.t, locked, targets);
+  }
+  room_scan(rig.input, Eigen::Vector3f::Zero(), false, rig.t - 100'000'000, rig.t);
+  const LioOutput& out = rig.filter.process_scan(rig.input);
+  EXPECT_TRUE(out.status & kLioVelocityRejected);
+  EXPECT_FALSE(out.status & kLioVelocityRecovered);
+  EXPECT_LT(rig.filter.state().velocity.norm(), 0.05);
 }
 
 TEST(LioFilter, BadImuInputIsReportedAndNeverPoisonsThePose) {

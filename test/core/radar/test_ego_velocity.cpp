@@ -69,6 +69,76 @@ RadarScan scene_with_movers() {
   return scan;
 }
 
+// A truck driving at 15 m/s towards the radar, passing close beside it, fills the list: 100
+// targets on its side over 47.5 deg of azimuth and 24 deg of elevation, all moving with it, and
+// `visible_static` targets of the static world round it.
+RadarScan truck_filling_the_list(int visible_static) {
+  RadarScan scan;
+  const Eigen::Vector3d truck(-15.0, 0.0, 0.0);
+  for (int k = 0; k < 100; ++k) {
+    const double az = (12.0 + 2.5 * (k % 20)) * kDeg;
+    const double el = (-12.0 + 6.0 * (k / 20)) * kDeg;
+    push(scan, make_target(3.0 + 0.2 * (k % 7), az, el, kVelocity, truck, 30.0));
+  }
+  for (int k = 0; k < visible_static; ++k) {
+    const double az = (-45.0 + 7.0 * k) * kDeg;
+    const double el = (k % 3 - 1) * 8.0 * kDeg;
+    push(scan, make_target(6.0 + 1.5 * k, az, el, kVelocity));
+  }
+  return scan;
+}
+
+TEST(EgoVelocity, APriorKeepsATruckFillingTheListFromPassingForTheStaticWorld) {
+  const RadarScan scan = truck_filling_the_list(12);
+  RadarSplit split;
+  // Without a prior the truck has the most support: RANSAC takes the radar's velocity relative
+  // to it, kVelocity - (-15, 0, 0).
+  EgoVelocityEstimator blind{EgoVelocityConfig{}};
+  const EgoVelocity locked = blind.estimate(scan, split);
+  ASSERT_TRUE(locked.valid());
+  EXPECT_NEAR(locked.velocity.x(), kVelocity.x() + 15.0, 1e-3);
+  EXPECT_FALSE(locked.from_prior);
+  // The odometry's prediction, 0.1 m/s off and that sure of it: the 12 static targets win.
+  EgoVelocityEstimator guided{EgoVelocityConfig{}};
+  const VelocityPrior prior{kVelocity + Eigen::Vector3d(0.1, 0.0, 0.0),
+                            Eigen::Matrix3d::Identity() * 0.01};
+  const EgoVelocity e = guided.estimate(scan, split, &prior);
+  ASSERT_TRUE(e.valid()) << to_string(e.status);
+  EXPECT_TRUE(e.from_prior);
+  EXPECT_LT((e.velocity - kVelocity).cwiseAbs().maxCoeff(), kFloatTolerance) << e.velocity;
+  EXPECT_EQ(e.inliers, 12);
+  EXPECT_EQ(to_vector(split.static_indices()), range_indices(100, 112));
+  EXPECT_EQ(split.dynamic_count, 100);
+  EXPECT_EQ(split.gated_out, 0);
+}
+
+TEST(EgoVelocity, APriorWithTooLittleSupportLeavesRansacsAnswer) {
+  // Only 4 static targets agree with the prior (min_prior_inliers 6): the prior may be what is
+  // wrong, so the estimate stays RANSAC's and the odometry's gate decides.
+  const RadarScan scan = truck_filling_the_list(4);
+  RadarSplit split;
+  EgoVelocityEstimator guided{EgoVelocityConfig{}};
+  const VelocityPrior prior{kVelocity, Eigen::Matrix3d::Identity() * 0.01};
+  const EgoVelocity e = guided.estimate(scan, split, &prior);
+  ASSERT_TRUE(e.valid());
+  EXPECT_FALSE(e.from_prior);
+  EXPECT_NEAR(e.velocity.x(), kVelocity.x() + 15.0, 1e-3);
+}
+
+TEST(EgoVelocity, APriorThatAgreesChangesNothing) {
+  const RadarScan scan = scene_with_movers();
+  RadarSplit plain_split, guided_split;
+  EgoVelocityEstimator plain{EgoVelocityConfig{}};
+  EgoVelocityEstimator guided{EgoVelocityConfig{}};
+  const VelocityPrior prior{kVelocity, Eigen::Matrix3d::Identity() * 0.01};
+  const EgoVelocity a = plain.estimate(scan, plain_split);
+  const EgoVelocity b = guided.estimate(scan, guided_split, &prior);
+  EXPECT_FALSE(b.from_prior);
+  EXPECT_EQ(a.velocity, b.velocity);
+  EXPECT_EQ(a.inliers, b.inliers);
+  EXPECT_EQ(to_vector(plain_split.static_indices()), to_vector(guided_split.static_indices()));
+}
+
 TEST(EgoVelocity, SeparatesMovingTargetsAndClutter) {
   const RadarScan scan = scene_with_movers();
   // Guard the scene itself: every mover really breaks the static equation.

@@ -7,6 +7,7 @@ add_library(lrodom_sim_scenario STATIC
   scenario_file.cpp
   materials.cpp
   world_builder.cpp
+  wall_builder.cpp
   rounded_polyline.cpp
   scene_builder.cpp
   sensor_builder.cpp

@@ -64,10 +64,20 @@ Trajectory read_trajectory(YamlMap t, const HeightField& ground, core::TimeNs st
   config.waypoints = points;
   config.start_ns = start_ns;
   YamlMap s = t.map("speed");
-  config.speed.cruise_speed_mps = s.number("cruise_mps", 1.0, Range{0.0, 40.0, true, false, "m/s"});
-  config.speed.ramp_duration_s = s.number("ramp_s", 3.0, Range{0.0, 60.0, true, false, "s"});
+  const Range speed{0.0, 40.0, true, false, "m/s"};
+  const Range ramp{0.0, 60.0, true, false, "s"};
+  config.speed.cruise_speed_mps = s.number("cruise_mps", 1.0, speed);
+  config.speed.ramp_duration_s = s.number("ramp_s", 3.0, ramp);
   config.speed.start_standstill_s = s.number("start_standstill_s", 5.0, between(0.0, 3600.0, "s"));
   config.speed.end_standstill_s = s.number("end_standstill_s", 5.0, between(0.0, 3600.0, "s"));
+  for (YamlMap c : s.maps("changes")) {
+    SpeedChange change;
+    change.start_m = c.number("at_m", at_least(0.0, "m"));
+    change.speed_mps = c.number("speed_mps", speed);
+    change.ramp_s = c.number("ramp_s", config.speed.ramp_duration_s, ramp);
+    config.speed.changes.push_back(change);
+    c.finish();
+  }
   s.finish();
   t.finish();
   try {

@@ -4,6 +4,8 @@
 #include <numbers>
 #include <string>
 
+#include "tools/sim/scenario/wall_builder.hpp"
+
 namespace lrodom::sim {
 namespace {
 
@@ -178,6 +180,7 @@ WorldParts read_world(YamlMap world, const MaterialTable& materials) {
   read_cylinders(world, ground, materials, parts.solids);
   read_ellipsoids(world, ground, materials, parts.solids);
   read_trees(world, ground, materials, parts.solids);
+  read_walls(world, ground, materials, parts.solids);
   world.finish();
   return parts;
 }

@@ -20,7 +20,7 @@ inline constexpr double kDeg = std::numbers::pi / 180.0;
 inline Trajectory standing_still() {
   TrajectoryConfig c;
   c.waypoints = {{0, 0, 0}, {10, 0, 0}};
-  c.speed = {1.0, 2.0, 1000.0, 0.0};
+  c.speed = {1.0, 2.0, 1000.0, 0.0, {}};
   return Trajectory(c);
 }
 

@@ -99,7 +99,7 @@ TEST(LidarSimulator, WallGivesTheHandComputedRangePerAzimuth) {
 TEST(LidarSimulator, MovingSensorPointsLandOnTheWallWithPerFiringPoses) {
   TrajectoryConfig tc;
   tc.waypoints = {{0, 0, 0}, {5, 0.5, 0}, {10, 2, 0}, {15, 4.5, 0}};
-  tc.speed = {2.0, 1.0, 0.0, 0.0};
+  tc.speed = {2.0, 1.0, 0.0, 0.0, {}};
   const Trajectory moving(tc);
   Eigen::Isometry3d body_from_lidar = Eigen::Isometry3d::Identity();
   body_from_lidar.translation() = Eigen::Vector3d(0.3, 0.0, 1.8);

@@ -1,5 +1,6 @@
 add_executable(test_sim_motion
   test_trajectory.cpp
+  test_speed_profile.cpp
   test_imu_model.cpp
   test_tum_writer.cpp)
 target_link_libraries(test_sim_motion PRIVATE lrodom_sim_motion GTest::gtest_main)

@@ -15,7 +15,7 @@ namespace lrodom::sim::test {
 inline TrajectoryConfig straight(double slope, double speed) {
   TrajectoryConfig c;
   for (double x : {0.0, 10.0, 25.0, 50.0}) c.waypoints.emplace_back(x, 0.0, slope * x);
-  c.speed = {speed, 2.0, 1.0, 1.0};
+  c.speed = {speed, 2.0, 1.0, 1.0, {}};
   return c;
 }
 
@@ -26,7 +26,7 @@ inline TrajectoryConfig circle(double radius, double speed) {
     const double theta = k * 5.0 * std::numbers::pi / 180.0;
     c.waypoints.emplace_back(radius * std::sin(theta), radius * (1.0 - std::cos(theta)), 0.0);
   }
-  c.speed = {speed, 3.0, 0.0, 0.0};
+  c.speed = {speed, 3.0, 0.0, 0.0, {}};
   return c;
 }
 
@@ -35,7 +35,7 @@ inline TrajectoryConfig winding() {
   TrajectoryConfig c;
   c.waypoints = {{0, 0, 0},     {10, 0, 0},    {20, 5, 0.5}, {30, 5, 1.0},
                  {40, -5, 0.8}, {50, -5, 0.3}, {60, 5, 0.0}, {70, 10, 0.0}};
-  c.speed = {1.5, 3.0, 2.0, 2.0};
+  c.speed = {1.5, 3.0, 2.0, 2.0, {}};
   c.start_ns = 1'000'000'000'000;  // a non-zero epoch, as in a real run
   return c;
 }

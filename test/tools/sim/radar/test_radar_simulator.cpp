@@ -59,13 +59,14 @@ std::optional<core::RadarScan> decode(sm::RadarCycleAssembler& assembler,
   return std::nullopt;
 }
 
-// A street: flat ground, buildings on both sides, a car and a pole ahead, a curved drive.
+// A street: flat ground, buildings on both sides, a car and a pole ahead, a curved drive at
+// `cruise` m/s after a `ramp` s start.
 struct Street {
   World world;
   Trajectory trajectory;
 };
 
-Street street() {
+Street street(double cruise = 4.0, double ramp = 2.0) {
   Ground ground{HeightField{}, Material{}};
   ground.material.radar_rcs_dbsm = -5.0f;
   std::vector<Solid> solids;
@@ -79,8 +80,8 @@ Street street() {
   solids.push_back({Cylinder{{15, -3, 0}, 0.15f, 4.0f}, car});
   TrajectoryConfig tc;
   tc.waypoints = {{0, 0, 0}, {20, 2, 0}, {40, -1, 0}, {70, 3, 0}};
-  tc.speed.cruise_speed_mps = 4.0;
-  tc.speed.ramp_duration_s = 2.0;
+  tc.speed.cruise_speed_mps = cruise;
+  tc.speed.ramp_duration_s = ramp;
   return {World(ground, std::move(solids)), Trajectory(tc)};
 }
 
@@ -120,8 +121,9 @@ TEST(RadarSimulator, DecodesIntoACompleteCycleWithTheSimulatedCount) {
   EXPECT_EQ(assembler.stats().dropped.total(), 0u);
 }
 
-TEST(RadarSimulator, StaticDopplerIsTheProjectionOfTheTrueRadarVelocity) {
-  const Street s = street();
+// Every decoded target's Doppler against the radar's true velocity at the cycle's time, through
+// the ramp, at cruise and braking, on the curve, so rotation and lever arm both matter.
+void expect_static_doppler_true(const Street& s) {
   RadarConfig config = quiet();
   config.radar_in_body = bumper();
   RadarSimulator radar(config, s.trajectory, s.world);
@@ -129,7 +131,6 @@ TEST(RadarSimulator, StaticDopplerIsTheProjectionOfTheTrueRadarVelocity) {
   std::vector<CanFrame> frames;
   std::vector<RadarTargetTruth> truth;
   int checked = 0;
-  // Through the ramp and at cruise, on the curve, so rotation and lever arm both matter.
   for (const double seconds : {1.0, 2.5, 5.0, 7.5, 10.0}) {
     const auto t = static_cast<core::TimeNs>(seconds * 1e9);
     radar.simulate_cycle(t, frames, truth);
@@ -155,6 +156,15 @@ TEST(RadarSimulator, StaticDopplerIsTheProjectionOfTheTrueRadarVelocity) {
     }
   }
   EXPECT_GT(checked, 200);
+}
+
+TEST(RadarSimulator, StaticDopplerIsTheProjectionOfTheTrueRadarVelocity) {
+  expect_static_doppler_true(street());
+}
+
+TEST(RadarSimulator, StaticDopplerHoldsAtRoadSpeed) {
+  // 15 m/s after a 3 s start (2.5 m/s at 1 s, cruising from 4.5 s, braking from 6.2 s).
+  expect_static_doppler_true(street(15.0, 3.0));
 }
 
 TEST(RadarSimulator, ARangeDopplerCellHoldsAFewTargets) {

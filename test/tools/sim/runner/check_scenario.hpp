@@ -53,7 +53,7 @@ inline std::unique_ptr<Scenario> make_check_scenario(std::uint64_t seed) {
 
   TrajectoryConfig tc;
   tc.waypoints = {{0.0, 0.0, 0.4}, {6.0, 0.0, 0.4}};
-  tc.speed = {1.0, 1.0, 0.5, 0.5};
+  tc.speed = {1.0, 1.0, 0.5, 0.5, {}};
   tc.start_ns = kStart;
   auto s = std::make_unique<Scenario>(std::move(world), Trajectory(tc));
   s->name = "check";

@@ -1,10 +1,13 @@
 // The built-in scenarios against what they promise (config/scenarios/README.md), checked with
-// geometry of the test's own rather than the world's ray casting.
+// geometry of the test's own rather than the world's ray casting (used only for the tunnel's walls,
+// where the built solids are the point).
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <numbers>
 #include <variant>
 
 #include "scenario_files.hpp"
@@ -62,10 +65,75 @@ double time_near(const Scenario& s, double x, double y, double radius) {
   return -1.0;
 }
 
-TEST(BuiltinScenarios, AreTheSeven) {
+TEST(BuiltinScenarios, AreTheTen) {
   EXPECT_EQ(builtin_scenario_names(),
-            (std::vector<std::string>{"carpark", "carpark-deleted", "carpark-long", "garden",
-                                      "garden-deleted", "smoke", "smoke-partial"}));
+            (std::vector<std::string>{"carpark", "carpark-deleted", "carpark-fast", "carpark-long",
+                                      "garden", "garden-deleted", "smoke", "smoke-partial",
+                                      "tunnel", "tunnel-smoke"}));
+}
+
+TEST(BuiltinScenarios, CarparkFastIsDrivenAtCarSpeeds) {
+  const auto s = load_scenario("carpark-fast");
+  // Two laps, each 2 * 58 + 2 * 22 m of straights and four quarter circles of 12 m: 235.4 m.
+  EXPECT_NEAR(s->trajectory.length_m(), 2 * (2 * 58.0 + 2 * 22.0 + 2 * std::numbers::pi * 12.0),
+              1.0);
+  double top = 0.0, lateral = 0.0;
+  for (core::TimeNs t = s->start_ns; t < s->end_ns; t += 20'000'000) {
+    const BodyState b = s->trajectory.state(t);
+    top = std::max(top, b.velocity.norm());
+    if (b.velocity.norm() < 1.0) continue;
+    const Eigen::Vector3d along = b.velocity.normalized();
+    lateral = std::max(lateral, (b.acceleration - b.acceleration.dot(along) * along).norm());
+  }
+  EXPECT_NEAR(top, 12.0, 1e-3);
+  // 6.5 m/s round 12 m: 3.5 m/s^2 (the spline through the rounded corners adds a little).
+  EXPECT_GT(lateral, 3.3);
+  EXPECT_LT(lateral, 4.0);
+}
+
+TEST(BuiltinScenarios, TunnelSmokeSlugFillsTheTunnelMidDrive) {
+  const auto s = load_scenario("tunnel-smoke");
+  ASSERT_EQ(s->smoke.size(), 1u);
+  // Looking 10 m ahead through the slug (1 1/m): an optical depth of 10 at 30 s, inside it;
+  // none at 15 s (the vehicle behind it) or at 45 s (past it).
+  const auto depth_ahead = [&](double seconds) {
+    const core::TimeNs t = s->start_ns + static_cast<core::TimeNs>(seconds * 1e9);
+    const BodyState b = s->trajectory.state(t);
+    const Ray ray{b.position.cast<float>() + Eigen::Vector3f(0, 0, 1.5f),
+                  (b.orientation * Eigen::Vector3d::UnitX()).cast<float>()};
+    return s->smoke.optical_depth(ray, 0.0, 10.0, t);
+  };
+  EXPECT_NEAR(depth_ahead(30.0), 10.0, 1e-6);
+  EXPECT_EQ(depth_ahead(15.0), 0.0);
+  EXPECT_EQ(depth_ahead(45.0), 0.0);
+}
+
+TEST(BuiltinScenarios, TunnelIsDrivenAtRoadSpeedUnderItsCeiling) {
+  const auto s = load_scenario("tunnel");
+  // 410.4 m along the right lane to the curve's vertex less its 89.1 m tangent, the 175.4 m arc
+  // (401.75 m radius, 25.0 deg), 63.3 m of the second straight.
+  const double length = s->trajectory.length_m();
+  EXPECT_NEAR(length, 560.0, 1.0);
+  // The file's speed plan: standstills of 3 s, a 6 s start to 12 m/s (36 m), 15 m/s from 150 m
+  // (4 s, 54 m), 10 m/s from 260 m (5 s, 62.5 m), 13 m/s from 430 m (4 s, 46 m), a 6 s stop
+  // from 13 m/s (39 m).
+  const double duration = 3 + 6 + (150 - 36) / 12.0 + 4 + (260 - 204) / 15.0 + 5 +
+                          (430 - 322.5) / 10.0 + 4 + (length - 39 - 476) / 13.0 + 6 + 3;
+  EXPECT_NEAR(seconds(s->end_ns - s->start_ns), duration, 1e-3);
+  const BodyState fastest = s->trajectory.state(s->start_ns + 25'000'000'000);
+  EXPECT_NEAR(fastest.velocity.norm(), 15.0, 1e-6);
+  // At 30 s the vehicle is inside: the ceiling's underside 6 m up, the walls 5.15 m - 0.15 m
+  // either side of the centre line, the vehicle 1.75 m right of it.
+  const BodyState inside = s->trajectory.state(s->start_ns + 30'000'000'000);
+  const Eigen::Vector3f at = inside.position.cast<float>();
+  const auto up = s->world.cast(Ray{at, Eigen::Vector3f::UnitZ()}, 50.0f);
+  ASSERT_TRUE(up.has_value());
+  EXPECT_NEAR(up->distance, 6.0f - at.z(), 0.01f);
+  const Eigen::Vector3f left = (inside.orientation * Eigen::Vector3d::UnitY()).cast<float>();
+  const auto wall = s->world.cast(Ray{at, left}, 50.0f);
+  ASSERT_TRUE(wall.has_value());
+  EXPECT_NEAR(wall->distance, 5.0f + 1.75f, 0.05f);
+  EXPECT_EQ(s->objects.objects().size(), 3u);  // oncoming cars
 }
 
 TEST(BuiltinScenarios, PathLengthsAndDurations) {
