@@ -46,10 +46,7 @@ void CanDriverThread::stop() {
   thread_.join();
 }
 
-CanDriverStats CanDriverThread::stats() const {
-  const std::lock_guard lock(stats_mutex_);
-  return shared_stats_;
-}
+CanDriverStats CanDriverThread::stats() const { return published_.read(); }
 
 void CanDriverThread::run() noexcept {
   while (!stop_requested_.load(std::memory_order_relaxed)) {
@@ -60,9 +57,14 @@ void CanDriverThread::run() noexcept {
       local_stats_.finished = true;
       break;
     }
-    publish_stats_now_and_then();
+    if (published_.due()) {
+      collect_stats();
+      published_.publish_now_and_then(local_stats_);
+    }
   }
-  publish_stats();
+  collect_stats();
+  local_stats_.stopped = true;
+  published_.publish_final(local_stats_);
 }
 
 void CanDriverThread::handle(const can::CanFrame& frame) noexcept {
@@ -104,15 +106,7 @@ void CanDriverThread::count(Push outcome, std::uint64_t& pushed, std::uint64_t& 
   // kStopped: the thread is being stopped mid-replay; the item is neither delivered nor a loss.
 }
 
-void CanDriverThread::publish_stats_now_and_then() noexcept {
-  // Copying the counters costs kilobytes: a few times a second is enough for a supervisor.
-  const auto now = std::chrono::steady_clock::now();
-  if (now - last_publication_ < kStatsPeriod) return;
-  last_publication_ = now;
-  publish_stats();
-}
-
-void CanDriverThread::publish_stats() noexcept {
+void CanDriverThread::collect_stats() noexcept {
   for (std::size_t i = 0; i < dispatchers_.size(); ++i) {
     const CanDispatcher& d = dispatchers_[i];
     CanBusStats& s = local_stats_.buses[i];
@@ -122,8 +116,6 @@ void CanDriverThread::publish_stats() noexcept {
     if (d.imu() != nullptr) s.imu = d.imu()->stats();
   }
   source_->copy_counters(local_stats_.source);
-  std::unique_lock lock(stats_mutex_, std::try_to_lock);
-  if (lock.owns_lock()) shared_stats_ = local_stats_;
 }
 
 }  // namespace lrodom::drivers::io

@@ -9,7 +9,6 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <thread>
@@ -20,6 +19,7 @@
 #include "core/common/spsc_ring.hpp"
 #include "drivers/io/can_dispatcher.hpp"
 #include "drivers/io/can_frame_source.hpp"
+#include "drivers/io/published_stats.hpp"
 
 namespace lrodom::drivers::io {
 
@@ -53,6 +53,7 @@ struct CanDriverStats {
   CanSourceCounters source;
   std::uint64_t loop_iterations = 0;  // advances while the thread is alive (a heartbeat)
   bool finished = false;              // a replay reached the end of its log
+  bool stopped = false;               // the thread has ended; these are its final counts
 };
 
 class CanDriverThread {
@@ -77,11 +78,8 @@ class CanDriverThread {
   template <typename Ring, typename Item>
   Push push(Ring& ring, const Item& item) noexcept;
   static void count(Push outcome, std::uint64_t& pushed, std::uint64_t& dropped) noexcept;
-  void publish_stats() noexcept;
-  void publish_stats_now_and_then() noexcept;  // at most every kStatsPeriod
+  void collect_stats() noexcept;  // the dispatchers' and the source's counters into local_stats_
 
-  static constexpr std::chrono::milliseconds kStatsPeriod{50};
-  std::chrono::steady_clock::time_point last_publication_{};
 
   CanDriverConfig config_;
   std::unique_ptr<CanFrameSource> source_;
@@ -94,10 +92,7 @@ class CanDriverThread {
 
   // Relaxed: a flag with no data attached; the thread sees it within one poll timeout.
   std::atomic<bool> stop_requested_{false};
-  // The published copy of local_stats_. The driver only try_locks, so a reader holding the
-  // mutex delays a publication (to the next loop) but never the driver.
-  mutable std::mutex stats_mutex_;
-  CanDriverStats shared_stats_;
+  PublishedStats<CanDriverStats> published_;
   std::thread thread_;
 };
 

@@ -3,9 +3,10 @@
 #include <poll.h>
 #include <pthread.h>
 
+#include <cerrno>
 #include <chrono>
-
 #include <string>
+#include <thread>
 
 #include "drivers/velodyne/velodyne_packet.hpp"
 
@@ -78,10 +79,7 @@ void LidarDriverThread::stop() {
   thread_.join();
 }
 
-LidarDriverStats LidarDriverThread::stats() const {
-  const std::lock_guard lock(stats_mutex_);
-  return shared_stats_;
-}
+LidarDriverStats LidarDriverThread::stats() const { return published_.read(); }
 
 void LidarDriverThread::run() noexcept {
   std::array<pollfd, 2> fds{};
@@ -91,33 +89,48 @@ void LidarDriverThread::run() noexcept {
   while (!stop_requested_.load(std::memory_order_relaxed)) {
     ++local_stats_.loop_iterations;
     const int ready = ::poll(fds.data(), count, config_.poll_timeout_ms);
+    bool ok = ready >= 0 || errno == EINTR;
     if (ready > 0) {
-      if (fds[0].revents != 0) drain_data();
-      if (count == 2 && fds[1].revents != 0) drain_position();
+      if (fds[0].revents != 0) ok = drain_data() && ok;
+      if (count == 2 && fds[1].revents != 0) ok = drain_position() && ok;
     }
-    publish_stats_now_and_then();
+    if (!ok) {
+      // A failing poll or socket returns at once, every time: without a wait the loop would
+      // spin a core. One poll timeout keeps the stop flag seen as promptly as ever.
+      ++local_stats_.wait_errors;
+      std::this_thread::sleep_for(std::chrono::milliseconds(config_.poll_timeout_ms));
+    }
+    if (published_.due()) {
+      collect_stats();
+      published_.publish_now_and_then(local_stats_);
+    }
   }
   assembler_.flush();
-  publish_stats();
+  collect_stats();
+  local_stats_.stopped = true;
+  published_.publish_final(local_stats_);
 }
 
-void LidarDriverThread::drain_data() noexcept {
+bool LidarDriverThread::drain_data() noexcept {
   // Take what is queued, a batch at a time, but at most kMaxBatchesPerLoop: under a flood the
   // loop must still come round to the stop flag, the position socket and the stats.
   for (int batch = 0; batch < kMaxBatchesPerLoop; ++batch) {
     const ReceiveResult r = data_.receive_batch(*batch_, 0);
-    if (r.status != ReceiveStatus::kOk || r.count == 0) return;
+    if (r.status == ReceiveStatus::kError) return false;
+    if (r.status != ReceiveStatus::kOk || r.count == 0) return true;
     for (int i = 0; i < r.count; ++i) {
       const ReceivedDatagram& d = (*batch_)[static_cast<std::size_t>(i)];
       assembler_.add_packet(d.bytes(), d.receive_time_ns);
     }
-    if (r.count < static_cast<int>(kMaxBatch)) return;
+    if (r.count < static_cast<int>(kMaxBatch)) return true;
   }
+  return true;
 }
 
-void LidarDriverThread::drain_position() noexcept {
+bool LidarDriverThread::drain_position() noexcept {
   const ReceiveResult r = position_->receive_batch(*batch_, 0);
-  if (r.status != ReceiveStatus::kOk) return;
+  if (r.status == ReceiveStatus::kError) return false;
+  if (r.status != ReceiveStatus::kOk) return true;
   for (int i = 0; i < r.count; ++i) {
     velodyne::PositionPacket p{};
     if (velodyne::parse_position_packet((*batch_)[static_cast<std::size_t>(i)].bytes(), p) !=
@@ -128,22 +141,13 @@ void LidarDriverThread::drain_position() noexcept {
     ++local_stats_.position_packets;
     local_stats_.last_pps_status = p.pps_status_raw;
   }
+  return true;
 }
 
-void LidarDriverThread::publish_stats_now_and_then() noexcept {
-  // Copying the counters costs kilobytes: a few times a second is enough for a supervisor.
-  const auto now = std::chrono::steady_clock::now();
-  if (now - last_publication_ < kStatsPeriod) return;
-  last_publication_ = now;
-  publish_stats();
-}
-
-void LidarDriverThread::publish_stats() noexcept {
+void LidarDriverThread::collect_stats() noexcept {
   local_stats_.data_socket = data_.counters();
   if (position_) local_stats_.position_socket = position_->counters();
   local_stats_.assembler = assembler_.stats();
-  std::unique_lock lock(stats_mutex_, std::try_to_lock);
-  if (lock.owns_lock()) shared_stats_ = local_stats_;
 }
 
 }  // namespace lrodom::drivers::io

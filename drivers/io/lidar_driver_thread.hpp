@@ -7,13 +7,13 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <thread>
 
 #include "core/common/lidar_scan.hpp"
 #include "core/common/spsc_ring.hpp"
+#include "drivers/io/published_stats.hpp"
 #include "drivers/io/udp_socket_source.hpp"
 #include "drivers/velodyne/scan_assembler.hpp"
 
@@ -38,6 +38,10 @@ struct LidarDriverStats {
   std::uint64_t position_malformed = 0;
   std::uint8_t last_pps_status = 0;  // velodyne::PpsStatus of the last position packet
   std::uint64_t loop_iterations = 0;  // advances while the thread is alive (a heartbeat)
+  // poll() or a socket read failed (not a timeout, not a signal): the loop waited one poll
+  // timeout before trying again, so a broken socket costs no CPU.
+  std::uint64_t wait_errors = 0;
+  bool stopped = false;  // the thread has ended; these are its final counts
 };
 
 class LidarDriverThread {
@@ -73,13 +77,11 @@ class LidarDriverThread {
   LidarDriverThread(const LidarDriverConfig& config, LidarScanRing& ring, UdpSocketSource data,
                     std::optional<UdpSocketSource> position);
   void run() noexcept;
-  void drain_data() noexcept;
-  void drain_position() noexcept;
-  void publish_stats() noexcept;
-  void publish_stats_now_and_then() noexcept;  // at most every kStatsPeriod
+  // Both return false when the socket read failed.
+  bool drain_data() noexcept;
+  bool drain_position() noexcept;
+  void collect_stats() noexcept;  // the sockets' and the assembler's counters into local_stats_
 
-  static constexpr std::chrono::milliseconds kStatsPeriod{50};
-  std::chrono::steady_clock::time_point last_publication_{};
 
   LidarDriverConfig config_;
   RingSink sink_;
@@ -91,10 +93,7 @@ class LidarDriverThread {
 
   // Relaxed: a flag with no data attached; the thread sees it within one poll timeout.
   std::atomic<bool> stop_requested_{false};
-  // The published copy of local_stats_. The driver only try_locks, so a reader holding the
-  // mutex delays a publication (to the next loop) but never the driver.
-  mutable std::mutex stats_mutex_;
-  LidarDriverStats shared_stats_;
+  PublishedStats<LidarDriverStats> published_;
   std::thread thread_;
 };
 

@@ -83,6 +83,7 @@ TEST(CanDriverThread, ReplayWithBackPressureLosesNothing) {
   }));
   driver.stop();
   const CanDriverStats s = driver.stats();
+  EXPECT_TRUE(s.stopped);  // the final publication, which a polling reader cannot make it lose
   EXPECT_EQ(s.radar_scans, 20u);
   EXPECT_EQ(s.radar_scans_dropped, 0u);
   EXPECT_EQ(s.imu_samples, 200u);

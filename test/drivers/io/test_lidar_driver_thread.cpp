@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <dirent.h>
 #include <fstream>
@@ -163,6 +164,41 @@ TEST(LidarDriverThread, FullRingDropsTheNewestScansAndCountsThem) {
   const LidarScan* kept = ring.try_front();
   ASSERT_NE(kept, nullptr);
   EXPECT_EQ(kept->sequence, 0u);
+}
+
+// The last publication waits for the lock: readers polling the counters as the thread stops
+// cannot make it lose the final counts (the revolution stop() flushes among them).
+TEST(LidarDriverThread, StoppingPublishesTheFinalCountsWhileReadersPoll) {
+  LidarScanRing ring = make_ring(8, 60000);
+  LidarDriverConfig config = loopback_config();
+  config.position.reset();
+  std::string error;
+  auto driver = LidarDriverThread::open(config, ring, error);
+  ASSERT_NE(driver, nullptr) << error;
+  driver->start();
+  test_support::UdpSender sender;
+  const lrodom::test::Vlp16Stream stream;
+  for (int n = 0; n < 200; ++n) {
+    ASSERT_EQ(sender.send_to("127.0.0.1", driver->data_port(), stream.packet(n)), 0);
+    if (n % 50 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ASSERT_TRUE(wait_for([&] { return driver->stats().assembler.data_packets == 200; }));
+  const LidarDriverStats running = driver->stats();
+  EXPECT_FALSE(running.stopped);
+  std::atomic<bool> reading{true};
+  std::thread reader([&] {
+    while (reading.load(std::memory_order_relaxed)) (void)driver->stats();
+  });
+  driver->stop();
+  reading.store(false, std::memory_order_relaxed);
+  reader.join();
+  const LidarDriverStats final_stats = driver->stats();
+  EXPECT_TRUE(final_stats.stopped);
+  EXPECT_EQ(final_stats.assembler.data_packets, 200u);
+  // The revolution in progress, flushed by stop(), partial.
+  EXPECT_EQ(final_stats.assembler.scans_published, running.assembler.scans_published + 1);
+  EXPECT_EQ(final_stats.assembler.partial_scans, running.assembler.partial_scans + 1);
+  EXPECT_EQ(final_stats.wait_errors, 0u);
 }
 
 TEST(LidarDriverThread, ThreadIsNamedAndPositionPacketsAreCounted) {
