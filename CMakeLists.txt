@@ -24,6 +24,7 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(drivers)
+add_subdirectory(daemon)
 # The fuzz build needs only the libraries its targets link.
 if(NOT LRODOM_FUZZ)
   add_subdirectory(tools)

@@ -32,9 +32,12 @@
 // considered (counted in looked_past); neither is one with no ring within the window.
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
+#include <numbers>
 #include <span>
 
+#include "core/common/enum_name.hpp"
 #include "core/fusion/degeneracy_result.hpp"
 #include "core/fusion/point_grid.hpp"
 #include "core/fusion/range_image.hpp"
@@ -43,9 +46,10 @@ namespace lrodom::core {
 
 // The part of space the LiDAR can see, in the LiDAR frame. Defaults: VLP-16.
 struct LidarCoverage {
-  double min_elevation_rad = -0.261799;  // -15 deg, the lowest beam
-  double max_elevation_rad = 0.261799;   // +15 deg, the highest beam
-  double margin_rad = 0.0174533;         // 1 deg inside both: a point at the edge is a coin toss
+  double min_elevation_rad = -15.0 * std::numbers::pi / 180.0;  // the lowest beam
+  double max_elevation_rad = 15.0 * std::numbers::pi / 180.0;   // the highest beam
+  // 1 deg inside both: a point at the edge is a coin toss.
+  double margin_rad = 1.0 * std::numbers::pi / 180.0;
   double min_range_m = 0.5;
   double max_range_m = 100.0;
 };
@@ -54,6 +58,10 @@ struct LidarCoverage {
 // the share of the LiDAR's rays along the radar point's direction that reach its surface
 // (within d_th1 in range); see the top of this file.
 enum class MatchRule : std::uint8_t { kNearest, kLineOfSight };
+inline constexpr std::array<EnumName<MatchRule>, 2> kMatchRuleNames{{
+    {"nearest", MatchRule::kNearest},
+    {"line_of_sight", MatchRule::kLineOfSight},
+}};
 
 // How the scan's decision is made. kPooledRatio: the paper, matched / considered over the whole
 // scan above usable_ratio. kEverySector: the LiDAR is unusable when every sector decided this scan
@@ -62,6 +70,10 @@ enum class MatchRule : std::uint8_t { kNearest, kLineOfSight };
 // before it covers 30 % of the LiDAR's 360 deg, so a pooled ratio reads an approach towards smoke
 // as a blinded LiDAR; on the simulator's smoke that was 60 % of the pooled rule's false alarms.
 enum class ScanDecision : std::uint8_t { kPooledRatio, kEverySector };
+inline constexpr std::array<EnumName<ScanDecision>, 2> kScanDecisionNames{{
+    {"pooled_ratio", ScanDecision::kPooledRatio},
+    {"every_sector", ScanDecision::kEverySector},
+}};
 
 // Defaults chosen on the simulator (lrodom-bench selector, seed 1, scan mode, commit 7dfbd27's
 // radar model). On `smoke`, degeneracy recall / precision per scan:

@@ -9,6 +9,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <numbers>
 
 namespace lrodom::core {
 
@@ -16,7 +17,8 @@ inline constexpr std::size_t kMaxRadarSectors = 16;
 
 struct SectorLayout {
   std::uint8_t sectors = 8;        // 1 .. kMaxRadarSectors
-  double half_fov_rad = 0.872665;  // 50 deg: the azimuth span is +-half_fov; must be < 90 deg
+  // The azimuth span is +-half_fov; must be < 90 deg.
+  double half_fov_rad = 50.0 * std::numbers::pi / 180.0;
 };
 
 class RadarSectors {

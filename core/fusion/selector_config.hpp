@@ -1,9 +1,11 @@
 #pragma once
 // Configuration of the input selector, with documented defaults (the paper's thresholds).
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 
+#include "core/common/enum_name.hpp"
 #include "core/fusion/degeneracy_detector.hpp"
 #include "core/fusion/dynamic_point_filter.hpp"
 #include "core/fusion/radar_sectors.hpp"
@@ -18,6 +20,12 @@ namespace lrodom::core {
 // (no smoke) 486 of 2621 scans made hybrid. The scan mode is the default: the sector mode drops
 // more clear sectors than smoky ones.
 enum class SelectorMode : std::uint8_t { kScan, kSector };
+
+// Names in lrodomd.yaml (`odometry.selector.mode`) and on the bench's command line.
+inline constexpr std::array<EnumName<SelectorMode>, 2> kSelectorModeNames{{
+    {"scan", SelectorMode::kScan},
+    {"sector", SelectorMode::kSector},
+}};
 
 struct SelectorConfig {
   SelectorMode mode = SelectorMode::kScan;

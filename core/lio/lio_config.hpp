@@ -62,6 +62,10 @@ struct LioConfig {
 
   // Robustness.
   double max_imu_gap_s = 0.05;  // a longer gap between samples is reported
+  // A sample beyond these on any axis is garbage, not motion (an MTi saturates at 2000 deg/s and
+  // 10 g, far below): dropped and reported (kLioBadImu) before it can blow the state up.
+  double max_imu_rate_radps = 100.0;
+  double max_imu_accel_mps2 = 1000.0;
   // A larger correction of position or rotation in one iteration is a divergence: rejected.
   double max_position_step_m = 1.0;
   double max_rotation_step_rad = 0.2;

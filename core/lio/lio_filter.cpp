@@ -41,6 +41,8 @@ const LioConfig& validated(const LioConfig& c) {
     fail("radar_velocity_floor_mps", c.radar_velocity_floor_mps, "must be > 0");
   }
   if (!(c.max_imu_gap_s > 0.0)) fail("max_imu_gap_s", c.max_imu_gap_s, "must be > 0");
+  if (!(c.max_imu_rate_radps > 0.0)) fail("max_imu_rate_radps", c.max_imu_rate_radps, "must be > 0");
+  if (!(c.max_imu_accel_mps2 > 0.0)) fail("max_imu_accel_mps2", c.max_imu_accel_mps2, "must be > 0");
   if (c.max_scan_points == 0) fail("max_scan_points", 0, "must be > 0");
   if (c.pose_history < 4) fail("pose_history", static_cast<double>(c.pose_history), "must be >= 4");
   if (!(c.init.init_window_s > 0.0)) {
@@ -113,8 +115,13 @@ LioFilter::LioFilter(const LioConfig& config, const Eigen::Isometry3d& body_from
 }
 
 void LioFilter::add_imu(const ImuSample& s) noexcept {
-  if (!std::isfinite(s.gyro_radps[0] + s.gyro_radps[1] + s.gyro_radps[2] + s.accel_mps2[0] +
-                     s.accel_mps2[1] + s.accel_mps2[2])) {
+  // NaN fails every comparison, so a non-finite field fails the range test too.
+  bool plausible = true;
+  for (int k = 0; k < 3; ++k) {
+    plausible = plausible && std::abs(s.gyro_radps[k]) <= config_.max_imu_rate_radps &&
+                std::abs(s.accel_mps2[k]) <= config_.max_imu_accel_mps2;
+  }
+  if (!plausible) {
     pending_status_ |= kLioBadImu;
     return;
   }
@@ -194,8 +201,9 @@ void LioFilter::propagate_to(TimeNs t, const Eigen::Vector3d& gyro,
   const double dt = 1e-9 * static_cast<double>(t - time_ns_);
   propagate_imu(x_, p_, gyro, accel, dt, config_.imu_noise);
   time_ns_ = t;
-  record_pose();
   check_finite();
+  // After a restart there is no pose to record or to hand out.
+  if (initialized_) record_pose();
 }
 
 void LioFilter::record_pose() noexcept {
@@ -654,6 +662,7 @@ void LioFilter::check_finite() noexcept {
   map_.clear();
   x_ = NavState{};
   p_ = ErrorCovariance::Identity();
+  propagated_ = PropagatedPose{};  // not valid: the daemon must not publish the old frame's pose
   pending_status_ |= kLioReinitialized;
 }
 

@@ -62,6 +62,8 @@ class LioFilter {
   std::optional<VelocityPrior> radar_velocity_prior() const noexcept;
 
   bool initialized() const noexcept { return initialized_; }
+  // The time the state refers to: the IMU has been integrated up to it.
+  TimeNs time_ns() const noexcept { return time_ns_; }
   const NavState& state() const noexcept { return x_; }
   const ErrorCovariance& covariance() const noexcept { return p_; }
   const PropagatedPose& propagated() const noexcept { return propagated_; }

@@ -99,6 +99,9 @@ void OdometryPipeline::feed_until(TimeNs t) noexcept {
     const bool imu_due = imu_fed_ < imu_size_ && imu_[imu_fed_].time_ns <= t;
     if (!imu_due && next_radar == nullptr) return;
     if (imu_due && (next_radar == nullptr || imu_[imu_fed_].time_ns <= next_radar->scan.time_ns)) {
+      if (filter_.initialized() && imu_[imu_fed_].time_ns <= filter_.time_ns()) {
+        ++stats_.imu_behind_filter;
+      }
       filter_.add_imu(imu_[imu_fed_]);
       last_imu_fed_ns_ = imu_[imu_fed_].time_ns;
       ++imu_fed_;
@@ -141,6 +144,7 @@ void OdometryPipeline::input_without_selector(const LidarScan& scan, bool with_l
 
 const LioOutput& OdometryPipeline::add_lidar(const LidarScan& scan) noexcept {
   ++stats_.scans;
+  if (imu_size_ == 0 || imu_[imu_size_ - 1].time_ns < scan.end_ns) ++stats_.scans_ahead_of_imu;
   feed_until(scan.end_ns);
   const RadarCycle* radar =
       config_.method == OdometryMethod::kLidar ? nullptr : radar_at(scan.end_ns);

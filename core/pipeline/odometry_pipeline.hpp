@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <memory>
 
+#include "core/common/enum_name.hpp"
 #include "core/common/imu_sample.hpp"
 #include "core/common/lidar_scan.hpp"
 #include "core/common/radar_scan.hpp"
@@ -37,6 +38,13 @@
 namespace lrodom::core {
 
 enum class OdometryMethod : std::uint8_t { kFusion, kLidar, kRadar };
+
+// Names in lrodomd.yaml (`odometry.method`) and on the tools' command lines.
+inline constexpr std::array<EnumName<OdometryMethod>, 3> kOdometryMethodNames{{
+    {"fusion", OdometryMethod::kFusion},
+    {"lidar", OdometryMethod::kLidar},
+    {"radar", OdometryMethod::kRadar},
+}};
 
 struct PipelineConfig {
   OdometryMethod method = OdometryMethod::kFusion;
@@ -69,6 +77,12 @@ struct PipelineStats {
   // kFusion: no recent radar cycle, the LiDAR alone; kRadar: nothing to measure, IMU alone.
   std::uint64_t scans_without_radar = 0;
   std::uint64_t radar_overwritten = 0;  // cycles pushed out of the ring before being fed
+  // Scans given before the IMU reached their end: the filter bridged the rest of the scan by
+  // holding the last sample (a dead or late IMU).
+  std::uint64_t scans_ahead_of_imu = 0;
+  // Samples that then came but were no newer than the filter's time: their interval had been
+  // bridged already, so only their rates and forces, as the latest, were used.
+  std::uint64_t imu_behind_filter = 0;
 };
 
 class OdometryPipeline {
@@ -86,7 +100,9 @@ class OdometryPipeline {
   // filter's predicted radar velocity as the prior (so that a truck filling the target list is
   // not taken for the static world).
   void add_radar(const RadarScan& scan) noexcept;
-  // One scan; the IMU must have reached scan.end_ns. The result stays valid until the next call.
+  // One scan, normally once the IMU has reached scan.end_ns (the input merger's watermark); a
+  // scan ahead of the IMU is still processed, and counted. The result stays valid until the
+  // next call.
   const LioOutput& add_lidar(const LidarScan& scan) noexcept;
 
   const LioFilter& filter() const noexcept { return filter_; }

@@ -1,7 +1,5 @@
 # lrodom-bench: lrodom's algorithms over simulated runs (tools/sim), or recorded captures,
 # decoded by the project's drivers and graded against the simulator's labels and ground truth.
-find_package(yaml-cpp REQUIRED)
-
 add_library(lrodom_bench STATIC
   bench_report.cpp
   selector_bench.cpp
@@ -14,8 +12,7 @@ target_include_directories(lrodom_bench PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lrodom_bench
   PUBLIC lrodom_core_pipeline lrodom_core_fusion lrodom_core_radar lrodom_eval
          lrodom_drivers_capture lrodom_drivers_velodyne lrodom_drivers_io lrodom_sim_runner
-         lrodom_sim_scenario lrodom_sim_labels
-  PRIVATE yaml-cpp)
+         lrodom_sim_scenario lrodom_sim_labels lrodom_daemon_config)
 lrodom_target_warnings(lrodom_bench)
 
 add_executable(lrodom-bench lrodom_bench_main.cpp)

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "daemon/config/lrodomd_config.hpp"
 #include "tools/bench/bench_report.hpp"
 #include "tools/bench/scan_log.hpp"
 #include "tools/bench/sensor_replay.hpp"
@@ -39,15 +40,7 @@ double resident_mib() {
 }  // namespace
 
 const char* method_name(core::OdometryMethod method) {
-  switch (method) {
-    case core::OdometryMethod::kLidar:
-      return "lidar";
-    case core::OdometryMethod::kRadar:
-      return "radar";
-    case core::OdometryMethod::kFusion:
-      break;
-  }
-  return "fusion";
+  return core::name_of<core::OdometryMethod>(core::kOdometryMethodNames, method).data();
 }
 
 LioFigures run_lio_bench(const LioBenchOptions& options, const AllocationCounter& allocations) {
@@ -166,10 +159,11 @@ LioFigures evaluate_lio(const sim::Scenario& s, const std::string& dir,
 
 LioFigures run_lio_on_captures(const LioCaptureOptions& options,
                                const AllocationCounter& allocations) {
-  const SensorSetup setup = load_sensor_setup(options.config);
-  core::PipelineConfig config;
-  config.method = options.method;
-  config.lio.use_radar_velocity = options.radar_velocity;
+  const daemon::LrodomdConfig loaded = daemon::load_config(options.config);
+  const SensorSetup setup = sensor_setup_of(loaded.sensors);
+  core::PipelineConfig config = loaded.odometry;
+  if (options.method) config.method = *options.method;
+  if (!options.radar_velocity) config.lio.use_radar_velocity = false;
   eval::Trajectory estimate;
   ScanLog log(options.scans_csv);
   LioFigures f = replay_lio(

@@ -32,17 +32,18 @@ struct LioBenchOptions {
   bool radar_velocity = true;
 };
 
-// A recorded run instead of a scenario: its sensors' configuration (sensor_setup.hpp), its
-// captures, and optionally a ground truth in TUM format on the captures' clock.
+// A recorded run instead of a scenario: its lrodomd.yaml (the sensors, and the odometry's
+// settings when it has an `odometry:` section), its captures, and optionally a ground truth in
+// TUM format on the captures' clock.
 struct LioCaptureOptions {
   std::string config;
   std::string pcap;
   std::string candump;
   std::string groundtruth;  // empty: no evaluation
-  core::OdometryMethod method = core::OdometryMethod::kFusion;
+  std::optional<core::OdometryMethod> method;  // overrides the config's odometry.method
   std::string tum_out;
   std::string scans_csv;
-  bool radar_velocity = true;
+  bool radar_velocity = true;  // false overrides the config's odometry.lio.use_radar_velocity
 };
 
 // Allocations counted by the caller's operator new (the bench binary replaces it); null: not

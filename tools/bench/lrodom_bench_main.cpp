@@ -34,15 +34,16 @@ constexpr const char* kUsage =
     "       lrodom-bench lio --scenario NAME|FILE.yaml [--seed N] [--method lidar|radar|fusion]\n"
     "                        [--tum-out FILE] [--scans-csv FILE] [--no-radar-velocity] [--json]\n"
     "                        [--no-cache]\n"
-    "       lrodom-bench lio --config SENSORS.yaml --pcap FILE --candump FILE\n"
+    "       lrodom-bench lio --config LRODOMD.yaml --pcap FILE --candump FILE\n"
     "                        [--groundtruth FILE.tum] [--method M] [--tum-out FILE]\n"
     "                        [--scans-csv FILE] [--json]\n"
     "Simulates the scenario (or reuses the cached run) and decodes its captures. selector grades\n"
     "the radar ego-velocity, the LiDAR degeneracy decisions and the dynamic-point removal\n"
     "against the simulator's labels; lio runs the whole odometry pipeline (drivers, selector,\n"
     "filter) in one thread and grades the trajectory against the ground truth (the simulator's,\n"
-    "or --groundtruth's on the captures' clock). SENSORS.yaml: an lrodomd configuration's\n"
-    "sensors: section, as lrodom-sim writes beside its captures (lrodomd.yaml).\n"
+    "or --groundtruth's on the captures' clock). LRODOMD.yaml: the daemon's configuration (the\n"
+    "one lrodom-sim writes beside its captures will do); its odometry: section applies, and\n"
+    "--method and --no-radar-velocity override it.\n"
     "--no-radar-velocity: the radar's static points only, no Doppler velocity update (the\n"
     "paper's use of the radar). --scans-csv: one row per scan of the odometry's report\n"
     "(statuses, velocity updates, the points' smallest position information, the degenerate\n"
@@ -105,15 +106,13 @@ int run_selector(int argc, char** argv) {
   const std::string error =
       parse(argc, argv, common, [&](std::string_view arg, const char* value, std::string& why) {
         if (arg != "--mode" || value == nullptr) return 0;
-        const std::string_view mode = value;
-        if (mode == "scan") {
-          options.mode = lrodom::core::SelectorMode::kScan;
-        } else if (mode == "sector") {
-          options.mode = lrodom::core::SelectorMode::kSector;
-        } else {
-          why = "--mode is scan or sector, got '" + std::string(mode) + "'";
+        const auto mode = lrodom::core::enum_from_name<lrodom::core::SelectorMode>(
+            lrodom::core::kSelectorModeNames, value);
+        if (!mode) {
+          why = "--mode is scan or sector, got '" + std::string(value) + "'";
           return 0;
         }
+        options.mode = *mode;
         return 2;
       });
   if (!error.empty()) return usage_error(error);
@@ -152,17 +151,14 @@ int run_lio(int argc, char** argv) {
           }
         }
         if (arg != "--method") return 0;
-        const std::string_view method = value;
-        if (method == "fusion") {
-          options.method = lrodom::core::OdometryMethod::kFusion;
-        } else if (method == "lidar") {
-          options.method = lrodom::core::OdometryMethod::kLidar;
-        } else if (method == "radar") {
-          options.method = lrodom::core::OdometryMethod::kRadar;
-        } else {
-          why = "--method is lidar, radar or fusion, got '" + std::string(method) + "'";
+        const auto method = lrodom::core::enum_from_name<lrodom::core::OdometryMethod>(
+            lrodom::core::kOdometryMethodNames, value);
+        if (!method) {
+          why = "--method is lidar, radar or fusion, got '" + std::string(value) + "'";
           return 0;
         }
+        options.method = *method;
+        captures.method = *method;
         return 2;
       });
   if (!error.empty()) return usage_error(error);
@@ -180,7 +176,6 @@ int run_lio(int argc, char** argv) {
   const auto allocations = [] { return g_allocations.load(std::memory_order_relaxed); };
   lrodom::bench::LioFigures figures;
   if (recorded) {
-    captures.method = options.method;
     captures.tum_out = options.tum_out;
     captures.scans_csv = options.scans_csv;
     captures.radar_velocity = options.radar_velocity;

@@ -1,21 +1,12 @@
 #pragma once
-// The sensors of a recorded run, from the `sensors:` section of an lrodomd configuration (the
-// section lrodom-sim writes beside its captures as lrodomd.yaml): what the replay needs to
-// decode the captures, and the sensors' extrinsics in the body (IMU) frame.
-//
-// Keys read (others under `sensors:` are errors, so a misspelt key does not pass silently;
-// other top-level sections are left to their own readers):
-//   lidar: model (vlp16 | puck_hires | hdl32e | vlp32c), return_mode, source_address, data_port,
-//          position_port, rpm, cut_azimuth_deg, extrinsic {translation, rotation_wxyz}
-//   can: [{interface, bit_rate}]
-//   radar: type (smartmicro), interface, layout (v5), base_id, cycle_rate_hz, latency_ms,
-//          extrinsic
-//   imu: type (xsens-mti), interface, rate_hz, sends_sample_time, ids {...}, latency_ms,
-//        extrinsic (must be the identity: the odometry's body frame is the IMU's)
+// What the single-threaded replay needs of a run's sensors: how to decode the captures, and the
+// sensors' extrinsics in the body (IMU) frame. From lrodomd.yaml's `sensors:` section (read by
+// the daemon's configuration loader), or straight from a simulated run's scenario.
 
 #include <Eigen/Geometry>
 #include <string>
 
+#include "daemon/config/sensors_config.hpp"
 #include "tools/bench/sensor_replay.hpp"
 #include "tools/sim/scenario/scenario.hpp"
 
@@ -27,8 +18,9 @@ struct SensorSetup {
   Eigen::Isometry3d body_from_radar = Eigen::Isometry3d::Identity();
 };
 
-// Throws std::runtime_error naming the file, the key and what is wrong.
-SensorSetup load_sensor_setup(const std::string& path);
+// Throws std::runtime_error when the replay cannot read the sensors as configured (it reads one
+// CAN log of one bus: the radar and the IMU must share it).
+SensorSetup sensor_setup_of(const daemon::SensorsConfig& sensors);
 
 // The same for a simulated run, straight from its scenario.
 SensorSetup sensor_setup_of(const sim::Scenario& scenario);

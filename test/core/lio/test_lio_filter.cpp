@@ -233,6 +233,65 @@ TEST(LioFilter, BadImuInputIsReportedAndNeverPoisonsThePose) {
   EXPECT_FALSE(old.valid);
 }
 
+TEST(LioFilter, AnImpossibleImuSampleIsDroppedNotIntegrated) {
+  Rig rig;
+  rig.imu_until(1'100'000'000);
+  room_scan(rig.input, Eigen::Vector3f::Zero(), false, 1'000'000'000, 1'100'000'000);
+  ASSERT_TRUE(rig.filter.process_scan(rig.input).valid);
+  ImuSample wild = still_sample(rig.t);
+  wild.accel_mps2[0] = 1e200;  // finite, and no IMU measures it
+  rig.filter.add_imu(wild);
+  rig.t += kStep;
+  rig.imu_until(1'200'000'000);
+  room_scan(rig.input, Eigen::Vector3f::Zero(), false, 1'100'000'000, 1'200'000'000);
+  const LioOutput& out = rig.filter.process_scan(rig.input);
+  EXPECT_TRUE(out.valid);
+  EXPECT_TRUE(out.status & kLioBadImu);
+  EXPECT_FALSE(out.status & kLioReinitialized);
+  EXPECT_LT(out.position.norm(), 1e-3);
+}
+
+// With the plausibility limits opened, the same sample drives the state past what a double
+// holds: the filter restarts from the IMU in a new world frame, and until then hands out no pose
+// at all, neither per scan nor at IMU rate.
+TEST(LioFilter, ARestartInvalidatesEveryPoseUntilItHasInitialisedAgain) {
+  LioConfig config;
+  config.max_imu_accel_mps2 = 1e300;
+  Rig rig(config);
+  rig.imu_until(1'100'000'000);
+  room_scan(rig.input, Eigen::Vector3f::Zero(), false, 1'000'000'000, 1'100'000'000);
+  ASSERT_TRUE(rig.filter.process_scan(rig.input).valid);
+  ASSERT_TRUE(rig.filter.propagated().valid);
+  ImuSample wild = still_sample(rig.t);
+  wild.accel_mps2[0] = 1e200;
+  rig.filter.add_imu(wild);
+  rig.t += kStep;
+  rig.filter.add_imu(still_sample(rig.t));  // the interval [wild, this] integrates 5e199 m/s^2
+  rig.t += kStep;
+  EXPECT_FALSE(rig.filter.initialized());
+  EXPECT_FALSE(rig.filter.propagated().valid);
+
+  rig.imu_until(1'300'000'000);
+  room_scan(rig.input, Eigen::Vector3f::Zero(), false, 1'200'000'000, 1'300'000'000);
+  const LioOutput& restarted = rig.filter.process_scan(rig.input);
+  EXPECT_FALSE(restarted.valid);
+  EXPECT_TRUE(restarted.status & kLioReinitialized);
+  EXPECT_TRUE(restarted.status & kLioInitializing);
+  EXPECT_FALSE(rig.filter.propagated().valid);
+
+  // A still second later it has started again, from an empty map, at the new frame's origin.
+  rig.imu_until(2'500'000'000);
+  ASSERT_TRUE(rig.filter.initialized());
+  EXPECT_TRUE(rig.filter.propagated().valid);
+  EXPECT_LT(rig.filter.propagated().position.norm(), 1e-6);
+  room_scan(rig.input, Eigen::Vector3f::Zero(), false, 2'400'000'000, 2'500'000'000);
+  const LioOutput& again = rig.filter.process_scan(rig.input);
+  EXPECT_TRUE(again.valid);
+  EXPECT_FALSE(again.status & kLioReinitialized);
+  EXPECT_GT(again.map_points, 1000u);
+  EXPECT_LT(again.position.norm(), 1e-3);
+}
+
 TEST(LioFilter, ScanWithoutPointsPropagatesOnTheImu) {
   Rig rig;
   rig.imu_until(1'100'000'000);

@@ -72,6 +72,27 @@ TEST(OdometryPipeline, AScanIsProcessedUpToItsEnd) {
   scan.start_ns = 1'100'000'000;
   scan.end_ns = 1'200'000'000;
   EXPECT_TRUE(rig.pipeline.add_lidar(scan).status & kLioTimeJump);
+  EXPECT_EQ(rig.pipeline.stats().scans_ahead_of_imu, 0u);
+  EXPECT_EQ(rig.pipeline.stats().imu_behind_filter, 0u);
+}
+
+TEST(OdometryPipeline, AScanAheadOfTheImuIsProcessedAndCountedAndSoAreTheSamplesItBridged) {
+  Rig rig;
+  rig.imu_until(1'500'000'000);  // samples up to 1.5 s
+  LidarScan scan(10);
+  scan.start_ns = 1'500'000'000;
+  scan.end_ns = 1'600'000'000;
+  const LioOutput& out = rig.pipeline.add_lidar(scan);
+  EXPECT_TRUE(out.valid);
+  EXPECT_EQ(rig.pipeline.filter().time_ns(), scan.end_ns);
+  EXPECT_EQ(rig.pipeline.stats().scans_ahead_of_imu, 1u);
+  // The samples at 1.505 .. 1.600 s come after the filter bridged that time: 20 of them, fed
+  // once the lag passes them (the newest at 2.0 s feeds up to 1.7 s).
+  rig.imu_until(2'000'000'000);
+  EXPECT_EQ(rig.pipeline.stats().imu_behind_filter, 20u);
+  EXPECT_EQ(rig.pipeline.stats().late_imu, 0u);
+  EXPECT_TRUE(rig.pipeline.filter().propagated().valid);
+  EXPECT_EQ(rig.pipeline.filter().propagated().time_ns, 2'000'000'000 - PipelineConfig{}.feed_lag_ns);
 }
 
 }  // namespace

@@ -1,13 +1,12 @@
-// The sensors' configuration read back from what lrodom-sim writes beside its captures
-// (lrodomd.yaml) against the scenario it came from, and the loader's errors.
+// The replay's sensor setup from what lrodom-sim writes beside its captures (lrodomd.yaml, read
+// by the daemon's loader) against the scenario it came from.
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <fstream>
 #include <stdexcept>
 #include <string>
 
+#include "daemon/config/lrodomd_config.hpp"
 #include "test/tools/sim/runner/check_scenario.hpp"
 #include "tools/bench/sensor_setup.hpp"
 
@@ -19,54 +18,32 @@ using sim::test::RunDir;
 TEST(SensorSetup, ReadsWhatTheSimulatorWrites) {
   const auto scenario = sim::test::make_check_scenario(3);
   const RunDir run(*scenario);
-  const SensorSetup s = load_sensor_setup(run.file("lrodomd.yaml"));
+  const SensorSetup s =
+      sensor_setup_of(daemon::load_config(run.file("lrodomd.yaml")).sensors);
+  const SensorSetup direct = sensor_setup_of(*scenario);
   EXPECT_EQ(s.replay.lidar_port, scenario->lidar.data_destination.port);
   EXPECT_EQ(s.replay.can_interface, scenario->can_interface);
   EXPECT_EQ(s.replay.radar.base_id, scenario->radar.config.base_id);
   EXPECT_EQ(s.replay.radar.latency_ns, scenario->radar.config.frame_ready_delay_ns);
   EXPECT_EQ(s.replay.imu.latency_ns, scenario->imu.frame_ready_delay_ns);
   EXPECT_EQ(s.replay.imu.ids.acceleration, scenario->imu.acceleration_id);
+  EXPECT_EQ(s.replay.imu.ids.sample_time, scenario->imu.sample_time_id);
+  EXPECT_EQ(s.replay.lidar.model, direct.replay.lidar.model);
   EXPECT_TRUE(s.body_from_lidar.isApprox(scenario->lidar.body_from_lidar, 1e-8));
   EXPECT_TRUE(s.body_from_radar.isApprox(scenario->radar.config.radar_in_body, 1e-8));
 }
 
-class BadSetup : public ::testing::Test {
- protected:
-  // The simulator's file with one line replaced.
-  std::string with(const std::string& from, const std::string& to) {
-    std::string text = sim::test::slurp(run_.file("lrodomd.yaml"));
-    const auto at = text.find(from);
-    if (at == std::string::npos)
-      ADD_FAILURE() << "no '" << from << "' in lrodomd.yaml";
-    else
-      text.replace(at, from.size(), to);
-    const std::string path = run_.file("bad.yaml");
-    std::ofstream(path) << text;
-    return path;
+TEST(SensorSetup, TheReplayNeedsTheRadarAndTheImuOnOneBus) {
+  daemon::SensorsConfig sensors;
+  sensors.can = {{"can0", 1'000'000}, {"can1", 500'000}};
+  sensors.radar.interface = "can0";
+  sensors.imu.interface = "can1";
+  try {
+    sensor_setup_of(sensors);
+    FAIL() << "accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("sensors.imu.interface: can1"), std::string::npos);
   }
-  std::string error_of(const std::string& path) {
-    try {
-      load_sensor_setup(path);
-    } catch (const std::runtime_error& e) {
-      return e.what();
-    }
-    return "accepted";
-  }
-  std::unique_ptr<sim::Scenario> scenario_ = sim::test::make_check_scenario(4);
-  RunDir run_{*scenario_};
-};
-
-TEST_F(BadSetup, NamesTheKeyAndWhatIsWrong) {
-  EXPECT_NE(error_of(with("model: vlp16", "model: vlp17")).find("sensors.lidar.model: 'vlp17'"),
-            std::string::npos);
-  EXPECT_NE(error_of(with("base_id: 0x400", "base_id: 0x900")).find("sensors.radar.base_id"),
-            std::string::npos);
-  EXPECT_NE(error_of(with("data_port:", "data_prot:")).find("sensors.lidar.data_prot: unknown"),
-            std::string::npos);
-  EXPECT_NE(error_of(with("translation: [0.900000", "translation: [zero"))
-                .find("sensors.radar.extrinsic.translation[0]"),
-            std::string::npos);
-  EXPECT_NE(error_of(run_.file("missing.yaml")).find("missing.yaml"), std::string::npos);
 }
 
 }  // namespace

@@ -3,7 +3,6 @@
 find_package(yaml-cpp REQUIRED)
 
 add_library(lrodom_sim_scenario STATIC
-  yaml_map.cpp
   scenario_file.cpp
   materials.cpp
   world_builder.cpp
@@ -17,5 +16,5 @@ target_compile_definitions(lrodom_sim_scenario
   PRIVATE LRODOM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/config/scenarios")
 target_link_libraries(lrodom_sim_scenario
   PUBLIC lrodom_sim_lidar lrodom_sim_radar lrodom_sim_scene lrodom_sim_motion lrodom_sim_world
-         lrodom_sim_wire yaml-cpp)
+         lrodom_sim_wire lrodom_daemon_config yaml-cpp)
 lrodom_target_warnings(lrodom_sim_scenario)

@@ -5,7 +5,7 @@
 #include <map>
 #include <string>
 
-#include "tools/sim/scenario/yaml_map.hpp"
+#include "tools/sim/scenario/scenario_yaml.hpp"
 #include "tools/sim/world/material.hpp"
 
 namespace lrodom::sim {

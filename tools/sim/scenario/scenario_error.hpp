@@ -1,14 +1,11 @@
 #pragma once
 
-#include <stdexcept>
+#include "daemon/config/config_error.hpp"
 
 namespace lrodom::sim {
 
 // A scenario file that cannot be loaded: the message names the file, the key path, the bad value
-// and what is allowed.
-class ScenarioError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+// and what is allowed. The configuration reader's error, as scenarios are read with it.
+using ScenarioError = daemon::ConfigError;
 
 }  // namespace lrodom::sim

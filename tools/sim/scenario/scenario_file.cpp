@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "tools/sim/scenario/scenario_error.hpp"
-#include "tools/sim/scenario/yaml_map.hpp"
+#include "tools/sim/scenario/scenario_yaml.hpp"
 
 namespace lrodom::sim {
 namespace {

@@ -9,7 +9,7 @@
 #include "tools/sim/scenario/scene_builder.hpp"
 #include "tools/sim/scenario/sensor_builder.hpp"
 #include "tools/sim/scenario/world_builder.hpp"
-#include "tools/sim/scenario/yaml_map.hpp"
+#include "tools/sim/scenario/scenario_yaml.hpp"
 
 namespace lrodom::sim {
 namespace {

@@ -6,7 +6,7 @@
 #include "core/common/time.hpp"
 #include "tools/sim/motion/trajectory.hpp"
 #include "tools/sim/scenario/materials.hpp"
-#include "tools/sim/scenario/yaml_map.hpp"
+#include "tools/sim/scenario/scenario_yaml.hpp"
 #include "tools/sim/scene/moving_objects.hpp"
 #include "tools/sim/scene/smoke_field.hpp"
 #include "tools/sim/world/height_field.hpp"

@@ -3,7 +3,7 @@
 // Sensor clocks take the run's start as their reference instant; seeds come from sensor_seeds.hpp.
 
 #include "tools/sim/scenario/scenario.hpp"
-#include "tools/sim/scenario/yaml_map.hpp"
+#include "tools/sim/scenario/scenario_yaml.hpp"
 
 namespace lrodom::sim {
 

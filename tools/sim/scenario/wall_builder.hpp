@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "tools/sim/scenario/materials.hpp"
-#include "tools/sim/scenario/yaml_map.hpp"
+#include "tools/sim/scenario/scenario_yaml.hpp"
 #include "tools/sim/world/height_field.hpp"
 #include "tools/sim/world/world.hpp"
 

@@ -1,5 +1,4 @@
 add_executable(test_sim_scenario
-  test_yaml_map.cpp
   test_scenario_loader.cpp
   test_builtin_scenarios.cpp
   test_walls.cpp)

@@ -1,15 +1,15 @@
 #include <gtest/gtest.h>
 
-#include "tools/sim/scenario/scenario_error.hpp"
-#include "tools/sim/scenario/yaml_map.hpp"
+#include "daemon/config/config_error.hpp"
+#include "daemon/config/yaml_map.hpp"
 
-namespace lrodom::sim {
+namespace lrodom::daemon {
 namespace {
 
 std::string error_of(auto&& f) {
   try {
     f();
-  } catch (const ScenarioError& e) {
+  } catch (const ConfigError& e) {
     return e.what();
   }
   return "";
@@ -57,4 +57,4 @@ TEST(YamlMap, IntegersTakeHexAndWriteHexDefaults) {
 }
 
 }  // namespace
-}  // namespace lrodom::sim
+}  // namespace lrodom::daemon

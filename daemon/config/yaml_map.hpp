@@ -1,15 +1,17 @@
 #pragma once
-// Reading one YAML map of a scenario with the checks the project's config rules ask for: every
-// value is parsed strictly and range-checked, an error names the file, the key path, the bad
-// value and what is allowed, and finish() rejects the keys nobody asked for.
+// Reading one YAML map (of lrodomd.yaml, or of a scenario) with the checks the project's config
+// rules ask for: every value is parsed strictly and range-checked, an error (ConfigError) names
+// the file, the key path, the bad value and what is allowed, and finish() rejects the keys
+// nobody asked for.
 //
 // A key that is absent gets its default written into the node, so that the document, emitted
-// after loading, is the fully resolved scenario with every key the loader knows. Defaults are
+// after loading, is the fully resolved configuration with every key the loader knows. Defaults are
 // written as the shortest text that reads back to the same number, which keeps that text
 // deterministic and loading it again a fixed point.
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -19,7 +21,9 @@
 #include <string_view>
 #include <vector>
 
-namespace lrodom::sim {
+#include "core/common/enum_name.hpp"
+
+namespace lrodom::daemon {
 
 // The allowed values of a number: lo .. hi, either end open or unbounded.
 struct Range {
@@ -60,6 +64,17 @@ class YamlMap {
   // One of `choices`, returned as its index.
   std::size_t choice(std::string_view key, std::size_t fallback,
                      const std::vector<std::string_view>& choices);
+  // One of an enum's configuration names (core::EnumName tables, kept next to each enum).
+  template <typename E, std::size_t N>
+  E enumeration(std::string_view key, E fallback, const std::array<core::EnumName<E>, N>& names) {
+    std::vector<std::string_view> choices;
+    std::size_t fallback_index = 0;
+    for (std::size_t i = 0; i < N; ++i) {
+      choices.push_back(names[i].name);
+      if (names[i].value == fallback) fallback_index = i;
+    }
+    return names[choice(key, fallback_index, choices)].value;
+  }
   // A list of numbers whose length is one of `sizes`, each in `range`; `what` names it in the
   // message ("a size"). An empty fallback makes the key required.
   std::vector<double> numbers(std::string_view key, const std::vector<double>& fallback,
@@ -114,4 +129,4 @@ std::vector<double> read_numbers(const YamlMap& owner, YAML::Node node, const st
                                  const std::vector<std::size_t>& sizes, const Range& range,
                                  const char* what);
 
-}  // namespace lrodom::sim
+}  // namespace lrodom::daemon

@@ -1,13 +1,13 @@
-#include "tools/sim/scenario/yaml_map.hpp"
+#include "daemon/config/yaml_map.hpp"
 
 #include <array>
 #include <charconv>
 #include <cmath>
 #include <utility>
 
-#include "tools/sim/scenario/scenario_error.hpp"
+#include "daemon/config/config_error.hpp"
 
-namespace lrodom::sim {
+namespace lrodom::daemon {
 
 bool Range::contains(double v) const noexcept {
   const bool lo_ok = lo_open ? v > lo : v >= lo;
@@ -69,8 +69,11 @@ std::optional<std::uint64_t> parse_unsigned(const std::string& text) {
 
 std::string yaml_text(const YAML::Node& node) {
   if (node.IsScalar()) return node.Scalar();
+  // A parsed node keeps the style it was written in, and the emitter follows it: set flow on a copy.
+  YAML::Node copy = YAML::Clone(node);
+  copy.SetStyle(YAML::EmitterStyle::Flow);
   YAML::Emitter out;
-  out << YAML::Flow << node;
+  out << copy;
   return out.c_str();
 }
 
@@ -109,7 +112,7 @@ std::string YamlMap::path_of(std::string_view key) const {
 }
 
 void YamlMap::fail(const std::string& key_path, const std::string& message) const {
-  throw ScenarioError(file_ + ": " + key_path + ": " + message);
+  throw ConfigError(file_ + ": " + key_path + ": " + message);
 }
 
 bool YamlMap::has(std::string_view key) const {
@@ -289,4 +292,4 @@ void YamlMap::finish() const {
   }
 }
 
-}  // namespace lrodom::sim
+}  // namespace lrodom::daemon
