@@ -2,7 +2,7 @@
 # Builds and runs lrodom's whole test suite from scratch on a Debian 12 machine:
 #   1. an optimised build, every test;
 #   2. an AddressSanitizer + UndefinedBehaviorSanitizer build, every test;
-#   3. a ThreadSanitizer build of the lock-free ring's tests;
+#   3. a ThreadSanitizer build of the lock-free ring's and the input merger's tests;
 #   4. every libFuzzer target (clang), each for LRODOM_FUZZ_SECONDS (default 20) seconds.
 # Warnings are errors throughout. Ends with "summary: N passed, N failed, N skipped".
 set -euo pipefail
@@ -55,10 +55,10 @@ configure asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLRODOM_SANITIZE=address,undef
 cmake --build "$root/build/asan" -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 run_ctest asan
 
-stage "ThreadSanitizer build of the SPSC ring"
+stage "ThreadSanitizer build of the SPSC ring and the input merger"
 configure tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLRODOM_SANITIZE=thread -DLRODOM_BENCH=OFF
-cmake --build "$root/build/tsan" -j"$jobs" --target test_core_common
-TSAN_OPTIONS=halt_on_error=1 run_ctest tsan -R 'SpscRing'
+cmake --build "$root/build/tsan" -j"$jobs" --target test_core_common test_core_input_merger
+TSAN_OPTIONS=halt_on_error=1 run_ctest tsan -R 'SpscRing|InputMerger|StreamWatermark'
 
 stage "fuzz targets, ${fuzz_seconds} s each"
 CC=clang CXX=clang++ configure fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLRODOM_FUZZ=ON

@@ -1,10 +1,17 @@
 #pragma once
 // A run's captures replayed in time order in one thread, for evaluation: LiDAR scans from the
 // pcap through the project's Velodyne driver, radar scans and IMU samples from the candump log
-// through its CAN dispatcher. next() hands out the next complete LiDAR scan once the CAN log has
-// been read up to the scan's end plus a look-ahead, so that the radar cycle measured just before
-// the scan's end, whose list is on the bus for tens of milliseconds more, is already there.
-// Replays are deterministic: no threads, no clocks.
+// through its CAN dispatcher, handed on in the order the core's input merger gives (the
+// watermark of DESIGN.md): next() reads the captures only as far as the merger needs and returns
+// the next LiDAR scan once the CAN log has been read past its end plus a look-ahead, so that the
+// radar cycle measured just before the scan's end, whose list is on the bus for tens of
+// milliseconds more, is already there. Radar cycles and IMU samples go to the callbacks in the
+// same order. Replays are deterministic: no threads, no clocks.
+//
+// The watermarks: the CAN log read up to time T holds every radar cycle measured and every IMU
+// sample taken by T - can_lookahead_ns; the pcap read up to a packet holds every scan that ends
+// before that packet's first firing. A scan or cycle that comes after its stream's watermark
+// passed it (a clock stepping back) is not handed on, and counted.
 
 #include <array>
 #include <deque>
@@ -15,6 +22,8 @@
 #include "core/common/imu_sample.hpp"
 #include "core/common/lidar_scan.hpp"
 #include "core/common/radar_scan.hpp"
+#include "core/pipeline/input_merger.hpp"
+#include "core/pipeline/stream_watermark.hpp"
 #include "drivers/capture/candump_reader.hpp"
 #include "drivers/capture/pcap_udp_reader.hpp"
 #include "drivers/io/can_dispatcher.hpp"
@@ -39,12 +48,11 @@ class SensorReplay {
   SensorReplay(const std::string& pcap_path, const std::string& can_path,
                const ReplayConfig& config);
 
-  // The next LiDAR scan, valid until the next call; nullptr after the last. The CAN log is read
-  // along with the pcap, packet by packet, so radar cycles and IMU samples keep coming (to the
-  // callbacks, and into the histories) while the LiDAR is silent.
+  // The next LiDAR scan, valid until the next call; nullptr after the last. Radar cycles and IMU
+  // samples keep coming (to the callbacks, and into the histories) while the LiDAR is silent.
   const core::LidarScan* next();
 
-  // Called for every radar scan and IMU sample as the log is read, in time order.
+  // Called for every radar scan and IMU sample as the merger releases it, in time order.
   void on_radar(std::function<void(const core::RadarScan&)> f) { on_radar_ = std::move(f); }
   void on_imu(std::function<void(const core::ImuSample&)> f) { on_imu_ = std::move(f); }
 
@@ -52,6 +60,10 @@ class SensorReplay {
   const std::deque<core::ImuSample>& imu_samples() const noexcept { return imu_; }
   const drivers::velodyne::ScanAssemblerStats& lidar_stats() const noexcept {
     return assembler_->stats();
+  }
+  // Items that came after their stream's watermark had passed them, by stream.
+  std::uint64_t late(core::InputStream stream) const noexcept {
+    return watermarks_[static_cast<std::size_t>(stream)].late();
   }
 
  private:
@@ -63,11 +75,8 @@ class SensorReplay {
         : scans_{core::LidarScan(capacity), core::LidarScan(capacity)} {}
     core::LidarScan* begin_scan() noexcept override { return &scans_[filling_ ^= 1]; }
     void publish_scan() noexcept override { ready_ = &scans_[filling_]; }
-    const core::LidarScan* take() noexcept {
-      const core::LidarScan* s = ready_;
-      ready_ = nullptr;
-      return s;
-    }
+    const core::LidarScan* ready() const noexcept { return ready_; }
+    void take() noexcept { ready_ = nullptr; }
 
    private:
     std::array<core::LidarScan, 2> scans_;
@@ -75,7 +84,16 @@ class SensorReplay {
     const core::LidarScan* ready_ = nullptr;
   };
 
-  void read_can_until(core::TimeNs t);
+  std::array<core::StreamView, core::kInputStreams> views() const;
+  // Reads one pcap packet; false at the end (the open scan is then flushed).
+  void read_pcap();
+  // Reads one CAN frame; false at the end.
+  void read_can();
+  // Pushes a decoded item into its stream's queue unless it is late.
+  template <typename Item>
+  void push(core::InputStream stream, std::deque<Item>& queue, const Item& item, core::TimeNs key);
+  void release_radar();
+  void release_imu();
 
   ReplayConfig config_;
   std::unique_ptr<drivers::capture::PcapUdpReader> pcap_;
@@ -86,11 +104,12 @@ class SensorReplay {
   std::function<void(const core::RadarScan&)> on_radar_;
   std::function<void(const core::ImuSample&)> on_imu_;
   bool pcap_done_ = false;
-  bool flushed_ = false;
   bool can_done_ = false;
-  drivers::can::CanFrame pending_{};  // read from the log but past the last horizon
-  bool has_pending_ = false;
-  std::deque<core::RadarScan> radar_;
+  core::InputMerger merger_;
+  std::array<core::StreamWatermark, core::kInputStreams> watermarks_;
+  std::deque<core::RadarScan> radar_queue_;  // decoded, not yet released
+  std::deque<core::ImuSample> imu_queue_;
+  std::deque<core::RadarScan> radar_;        // released: the histories
   std::deque<core::ImuSample> imu_;
 };
 

@@ -1,0 +1,60 @@
+#pragma once
+// The watermark of DESIGN.md, in one place: which of the three input streams (IMU samples, radar
+// cycles, LiDAR scans) the core hands to the pipeline next, so that the pipeline sees one order,
+// a pure function of the inputs' times, however the driver threads were scheduled.
+//
+// Each stream is in key order by itself (the producer's StreamWatermark drops what is not) and
+// publishes a watermark: every item with a key at or below it has been pushed. The merger looks
+// at each stream's oldest unread item (its head) and watermark and releases the head with the
+// smallest key once no stream can still deliver anything earlier: every stream without a head
+// has a watermark at or past that key. Equal keys go IMU, then radar, then LiDAR, so a scan
+// ending at t comes after the IMU sample at t. Nothing is stored here: the items stay in the
+// caller's rings (the daemon) or queues (single-threaded replays) until released.
+//
+// Keys: an IMU sample's time, a radar cycle's measurement time, a LiDAR scan's end.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <optional>
+
+#include "core/common/time.hpp"
+
+namespace lrodom::core {
+
+enum class InputStream : std::uint8_t { kImu, kRadar, kLidar };
+inline constexpr std::size_t kInputStreams = 3;
+
+// A stream that will deliver nothing more (the end of a capture).
+inline constexpr TimeNs kStreamFinished = std::numeric_limits<TimeNs>::max();
+
+struct StreamView {
+  std::optional<TimeNs> head;  // the oldest unread item's key, if any
+  TimeNs watermark = std::numeric_limits<TimeNs>::min();
+};
+
+struct MergerStats {
+  std::uint64_t released = 0;
+  // Released with a key below one released before: a producer broke its watermark (it is still
+  // handed on; the pipeline counts it as late and drops it).
+  std::uint64_t out_of_order = 0;
+};
+
+class InputMerger {
+ public:
+  // The stream whose head goes next, or nullopt while the watermarks still hold it back (or
+  // nothing is left: all_finished()). The caller then pops that head and hands it on.
+  std::optional<InputStream> next(const std::array<StreamView, kInputStreams>& streams) noexcept;
+
+  // Every stream finished and drained.
+  static bool all_finished(const std::array<StreamView, kInputStreams>& streams) noexcept;
+
+  const MergerStats& stats() const noexcept { return stats_; }
+
+ private:
+  TimeNs last_key_ = std::numeric_limits<TimeNs>::min();
+  MergerStats stats_;
+};
+
+}  // namespace lrodom::core

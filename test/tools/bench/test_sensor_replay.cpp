@@ -1,0 +1,87 @@
+// The single-threaded replay against the simulator's own counts of what it wrote: every IMU
+// sample and radar cycle of the log handed on, every whole scan of the pcap, all in the input
+// merger's order (time, then IMU, radar, LiDAR), with the LiDAR present and with it silent.
+
+#include "tools/bench/sensor_replay.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <memory>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include "test/tools/sim/runner/check_scenario.hpp"
+#include "tools/bench/sensor_setup.hpp"
+#include "tools/sim/scenario/scenario_loader.hpp"
+
+namespace lrodom::bench {
+namespace {
+
+using core::InputStream;
+using Handed = std::pair<core::TimeNs, InputStream>;
+
+struct Replayed {
+  std::vector<Handed> order;
+  std::size_t imu = 0, radar = 0, whole_scans = 0, partial_scans = 0;
+};
+
+Replayed replay_all(const sim::Scenario& s, const sim::test::RunDir& run) {
+  SensorReplay replay(run.file("lidar.pcap"), run.file("can.log"), sensor_setup_of(s).replay);
+  Replayed r;
+  replay.on_imu([&](const core::ImuSample& i) {
+    r.order.emplace_back(i.time_ns, InputStream::kImu);
+    ++r.imu;
+  });
+  replay.on_radar([&](const core::RadarScan& c) {
+    r.order.emplace_back(c.time_ns, InputStream::kRadar);
+    ++r.radar;
+  });
+  while (const core::LidarScan* scan = replay.next()) {
+    r.order.emplace_back(scan->end_ns, InputStream::kLidar);
+    ++(scan->partial ? r.partial_scans : r.whole_scans);
+  }
+  for (const InputStream stream : {InputStream::kImu, InputStream::kRadar, InputStream::kLidar}) {
+    EXPECT_EQ(replay.late(stream), 0u);
+  }
+  return r;
+}
+
+bool in_merger_order(const std::vector<Handed>& order) {
+  return std::is_sorted(order.begin(), order.end());  // by time, then IMU < radar < LiDAR
+}
+
+TEST(SensorReplay, HandsOnEverythingTheSimulatorWroteInTimeOrder) {
+  const auto s = sim::load_scenario("carpark", {.seed = 3, .duration_s = 8.0});
+  const sim::test::RunDir run(*s);
+  const Replayed r = replay_all(*s, run);
+  EXPECT_EQ(r.imu, run.summary().can.imu_samples);
+  EXPECT_EQ(r.radar, run.summary().can.radar_cycles);
+  // The simulator counts the revolutions it swept; the first and the last are cut by the run's
+  // ends, so the replay sees them partial.
+  EXPECT_GE(r.whole_scans + r.partial_scans, run.summary().lidar.scans - 1);
+  EXPECT_LE(r.whole_scans + r.partial_scans, run.summary().lidar.scans + 1);
+  EXPECT_LE(r.partial_scans, 2u);
+  EXPECT_TRUE(in_merger_order(r.order));
+}
+
+TEST(SensorReplay, ASilentLidarHoldsNothingBack) {
+  auto s = sim::load_scenario("carpark", {.seed = 3, .duration_s = 8.0});
+  s->lidar.deleted.push_back({s->start_ns + 2 * core::kNsPerSec, s->start_ns + 6 * core::kNsPerSec});
+  const sim::test::RunDir run(*s);
+  const Replayed r = replay_all(*s, run);
+  EXPECT_EQ(r.imu, run.summary().can.imu_samples);
+  EXPECT_EQ(r.radar, run.summary().can.radar_cycles);
+  EXPECT_TRUE(in_merger_order(r.order));
+  // Inside the gap the IMU and the radar still come, in time: 4 s at 200 Hz.
+  std::size_t imu_in_gap = 0;
+  for (const auto& [t, stream] : r.order) {
+    imu_in_gap += stream == InputStream::kImu && t > s->start_ns + 2 * core::kNsPerSec + 100'000'000 &&
+                  t < s->start_ns + 6 * core::kNsPerSec - 100'000'000;
+  }
+  EXPECT_NEAR(static_cast<double>(imu_in_gap), 3.8 * 200, 4);
+}
+
+}  // namespace
+}  // namespace lrodom::bench
