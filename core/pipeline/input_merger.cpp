@@ -2,16 +2,33 @@
 
 namespace lrodom::core {
 
+namespace {
+
+constexpr std::size_t kLidar = static_cast<std::size_t>(InputStream::kLidar);
+
+// A time shifted by `by`, kept at the ends of the range (an unstarted or finished stream).
+TimeNs shifted(TimeNs t, TimeNs by) noexcept {
+  if (t == kStreamFinished || t == std::numeric_limits<TimeNs>::min()) return t;
+  return t > kStreamFinished - by ? kStreamFinished - 1 : t + by;
+}
+
+}  // namespace
+
 std::optional<InputStream> InputMerger::next(
     const std::array<StreamView, kInputStreams>& streams) noexcept {
+  // The streams on one time line: a scan's key and its stream's watermark moved by the wait.
+  std::array<StreamView, kInputStreams> placed = streams;
+  if (placed[kLidar].head) placed[kLidar].head = shifted(*placed[kLidar].head, scan_wait_ns_);
+  placed[kLidar].watermark = shifted(placed[kLidar].watermark, scan_wait_ns_);
+
   std::optional<std::size_t> first;
   for (std::size_t i = 0; i < kInputStreams; ++i) {
     // Strictly smaller: on equal keys the earlier stream (IMU, radar, LiDAR) wins.
-    if (streams[i].head && (!first || *streams[i].head < *streams[*first].head)) first = i;
+    if (placed[i].head && (!first || *placed[i].head < *placed[*first].head)) first = i;
   }
   if (!first) return std::nullopt;
-  const TimeNs key = *streams[*first].head;
-  for (const StreamView& s : streams) {
+  const TimeNs key = *placed[*first].head;
+  for (const StreamView& s : placed) {
     if (!s.head && s.watermark < key) return std::nullopt;  // it may still deliver earlier
   }
   stats_.out_of_order += key < last_key_;

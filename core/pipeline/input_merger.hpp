@@ -7,11 +7,15 @@
 // publishes a watermark: every item with a key at or below it has been pushed. The merger looks
 // at each stream's oldest unread item (its head) and watermark and releases the head with the
 // smallest key once no stream can still deliver anything earlier: every stream without a head
-// has a watermark at or past that key. Equal keys go IMU, then radar, then LiDAR, so a scan
-// ending at t comes after the IMU sample at t. Nothing is stored here: the items stay in the
-// caller's rings (the daemon) or queues (single-threaded replays) until released.
+// has a watermark at or past that key. Equal keys go IMU, then radar, then LiDAR. Nothing is
+// stored here: the items stay in the caller's rings (the daemon) or queues (single-threaded
+// replays) until released.
 //
-// Keys: an IMU sample's time, a radar cycle's measurement time, a LiDAR scan's end.
+// Keys: an IMU sample's time, a radar cycle's measurement time, a LiDAR scan's end. A scan is
+// placed scan_wait_ns after its end, so that the first IMU sample past its end comes before it
+// (the pipeline integrates the IMU up to the scan's end from the samples on both sides of it;
+// with the last one before the end alone it would hold that sample to the end). Two IMU
+// periods are enough: the sample past the end is less than one period after it.
 
 #include <array>
 #include <cstddef>
@@ -30,7 +34,7 @@ inline constexpr std::size_t kInputStreams = 3;
 inline constexpr TimeNs kStreamFinished = std::numeric_limits<TimeNs>::max();
 
 struct StreamView {
-  std::optional<TimeNs> head;  // the oldest unread item's key, if any
+  std::optional<TimeNs> head;  // the oldest unread item's key (a scan: its end), if any
   TimeNs watermark = std::numeric_limits<TimeNs>::min();
 };
 
@@ -43,6 +47,8 @@ struct MergerStats {
 
 class InputMerger {
  public:
+  explicit InputMerger(TimeNs scan_wait_ns = 0) noexcept : scan_wait_ns_(scan_wait_ns) {}
+
   // The stream whose head goes next, or nullopt while the watermarks still hold it back (or
   // nothing is left: all_finished()). The caller then pops that head and hands it on.
   std::optional<InputStream> next(const std::array<StreamView, kInputStreams>& streams) noexcept;
@@ -53,6 +59,7 @@ class InputMerger {
   const MergerStats& stats() const noexcept { return stats_; }
 
  private:
+  TimeNs scan_wait_ns_;
   TimeNs last_key_ = std::numeric_limits<TimeNs>::min();
   MergerStats stats_;
 };

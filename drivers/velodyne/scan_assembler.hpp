@@ -97,6 +97,14 @@ class ScanAssembler {
   double rotation_rate_hz() const noexcept { return rate_cdeg_per_ns_ * 1e9 / 36000.0; }
   // Firing time of the last accepted packet's first block, if any.
   std::optional<core::TimeNs> last_packet_time() const noexcept { return last_packet_time_; }
+  // The earliest end a scan not yet published can have: the end so far of the scan being filled
+  // (its later points only move it on), else the last accepted packet's first firing; nullopt
+  // before the first packet. Not the last packet's time alone: a scan's last packets may hold
+  // no returns at all (smoke, sky), and its end is then its last point's, packets earlier.
+  std::optional<core::TimeNs> unpublished_end_bound() const noexcept {
+    if (scan_ != nullptr) return scan_->end_ns;
+    return last_packet_time_;
+  }
   // The points-per-scan capacity in use.
   std::size_t scan_capacity() const noexcept { return scratch_.capacity(); }
 

@@ -95,8 +95,7 @@ void SensorReplay::read_pcap() {
   }
   if (!more) {
     lidar.finish();
-  } else if (const std::optional<core::TimeNs> t = assembler_->last_packet_time()) {
-    // The open scan ends at or after this packet's first firing, and so does every later one.
+  } else if (const std::optional<core::TimeNs> t = assembler_->unpublished_end_bound()) {
     lidar.advance(*t - 1);
   }
 }

@@ -10,7 +10,7 @@
 //
 // The watermarks: the CAN log read up to time T holds every radar cycle measured and every IMU
 // sample taken by T - can_lookahead_ns; the pcap read up to a packet holds every scan that ends
-// before that packet's first firing. A scan or cycle that comes after its stream's watermark
+// before the scan assembler's bound on the ends still to come. A scan or cycle that comes after its stream's watermark
 // passed it (a clock stepping back) is not handed on, and counted.
 
 #include <array>
@@ -38,6 +38,9 @@ struct ReplayConfig {
   drivers::smartmicro::RadarCycleConfig radar;
   drivers::xsens::ImuSampleAssemblerConfig imu;
   core::TimeNs can_lookahead_ns = 60'000'000;
+  // The input merger's wait after a scan's end for the IMU sample past it (input_merger.hpp):
+  // two IMU periods, set from the IMU's rate.
+  core::TimeNs scan_wait_ns = 10'000'000;
   std::size_t radar_history = 8;                // radar scans kept, newest last
   core::TimeNs imu_history_ns = 2'000'000'000;  // IMU samples kept behind the newest
 };
@@ -105,7 +108,7 @@ class SensorReplay {
   std::function<void(const core::ImuSample&)> on_imu_;
   bool pcap_done_ = false;
   bool can_done_ = false;
-  core::InputMerger merger_;
+  core::InputMerger merger_{config_.scan_wait_ns};
   std::array<core::StreamWatermark, core::kInputStreams> watermarks_;
   std::deque<core::RadarScan> radar_queue_;  // decoded, not yet released
   std::deque<core::ImuSample> imu_queue_;

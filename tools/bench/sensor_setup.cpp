@@ -1,8 +1,15 @@
 #include "tools/bench/sensor_setup.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace lrodom::bench {
+namespace {
+
+// The merger's wait for the IMU sample past a scan's end (input_merger.hpp).
+core::TimeNs two_periods(double rate_hz) { return std::llround(2e9 / rate_hz); }
+
+}  // namespace
 
 SensorSetup sensor_setup_of(const daemon::SensorsConfig& sensors) {
   if (sensors.imu.interface != sensors.radar.interface) {
@@ -20,6 +27,7 @@ SensorSetup sensor_setup_of(const daemon::SensorsConfig& sensors) {
   out.replay.imu.ids = sensors.imu.ids;
   out.replay.imu.latency_ns = sensors.imu.latency_ns;
   out.replay.imu.sensor_sends_sample_time = sensors.imu.sends_sample_time;
+  out.replay.scan_wait_ns = two_periods(sensors.imu.rate_hz);
   out.body_from_lidar = sensors.lidar.body_from_lidar;
   out.body_from_radar = sensors.radar.body_from_radar;
   return out;
@@ -33,6 +41,7 @@ SensorSetup sensor_setup_of(const sim::Scenario& s) {
   out.replay.radar.base_id = s.radar.config.base_id;
   out.replay.radar.latency_ns = s.radar.config.frame_ready_delay_ns;
   out.replay.imu.latency_ns = s.imu.frame_ready_delay_ns;
+  out.replay.scan_wait_ns = two_periods(s.imu.config.rate_hz);
   drivers::xsens::MtiCanIds& ids = out.replay.imu.ids;
   ids.sample_time = s.imu.sample_time_id;
   ids.group_counter = s.imu.group_counter_id;

@@ -88,6 +88,28 @@ TEST(InputMerger, AStreamWithAHeadNeverHoldsTheOthersBack) {
   EXPECT_EQ(q.drain(merger), (std::vector<Item>{{kImu, 40}, {kImu, 60}}));
 }
 
+TEST(InputMerger, AScanWaitsForTheImuSamplePastItsEnd) {
+  Queues q;
+  q.items[0] = {95, 100, 105, 110, 115};
+  q.items[2] = {100};
+  InputMerger merger(10);  // two periods of a 200 Hz IMU
+  EXPECT_EQ(q.drain(merger), (std::vector<Item>{{kImu, 95},
+                                                {kImu, 100},
+                                                {kImu, 105},
+                                                {kImu, 110},
+                                                {kLidar, 100},
+                                                {kImu, 115}}));
+  // The scan's stream is on the same shifted line: an IMU sample at 108 waits for a LiDAR
+  // stream whose watermark says only "nothing ending at or before 97".
+  Queues held;
+  held.items[0] = {108};
+  held.watermarks = {kStreamFinished, kStreamFinished, 97};
+  InputMerger waiting(10);
+  EXPECT_TRUE(held.drain(waiting).empty());
+  held.watermarks[2] = 98;
+  EXPECT_EQ(held.drain(waiting), (std::vector<Item>{{kImu, 108}}));
+}
+
 TEST(InputMerger, CountsAProducerThatBrokeItsWatermark) {
   Queues q;
   q.items[0] = {10, 20};

@@ -48,8 +48,26 @@ Replayed replay_all(const sim::Scenario& s, const sim::test::RunDir& run) {
   return r;
 }
 
-bool in_merger_order(const std::vector<Handed>& order) {
-  return std::is_sorted(order.begin(), order.end());  // by time, then IMU < radar < LiDAR
+// By time (a scan placed two IMU periods after its end), then IMU < radar < LiDAR; and every
+// scan but one after the log's last sample comes after the first IMU sample past its end, which
+// the pipeline integrates up to the end.
+void expect_merger_order(const std::vector<Handed>& order) {
+  constexpr core::TimeNs kWait = 10'000'000;  // two periods of the simulator's 200 Hz IMU
+  core::TimeNs newest_imu = 0;
+  for (const auto& [t, stream] : order) {
+    if (stream == InputStream::kImu) newest_imu = std::max(newest_imu, t);
+  }
+  std::vector<Handed> placed = order;
+  core::TimeNs last_imu = 0;
+  for (Handed& h : placed) {
+    if (h.second == InputStream::kImu) last_imu = h.first;
+    if (h.second != InputStream::kLidar) continue;
+    if (h.first < newest_imu) {
+      EXPECT_GT(last_imu, h.first) << "scan ending at " << h.first;
+    }
+    h.first += kWait;
+  }
+  EXPECT_TRUE(std::is_sorted(placed.begin(), placed.end()));
 }
 
 TEST(SensorReplay, HandsOnEverythingTheSimulatorWroteInTimeOrder) {
@@ -63,7 +81,7 @@ TEST(SensorReplay, HandsOnEverythingTheSimulatorWroteInTimeOrder) {
   EXPECT_GE(r.whole_scans + r.partial_scans, run.summary().lidar.scans - 1);
   EXPECT_LE(r.whole_scans + r.partial_scans, run.summary().lidar.scans + 1);
   EXPECT_LE(r.partial_scans, 2u);
-  EXPECT_TRUE(in_merger_order(r.order));
+  expect_merger_order(r.order);
 }
 
 TEST(SensorReplay, ASilentLidarHoldsNothingBack) {
@@ -73,7 +91,7 @@ TEST(SensorReplay, ASilentLidarHoldsNothingBack) {
   const Replayed r = replay_all(*s, run);
   EXPECT_EQ(r.imu, run.summary().can.imu_samples);
   EXPECT_EQ(r.radar, run.summary().can.radar_cycles);
-  EXPECT_TRUE(in_merger_order(r.order));
+  expect_merger_order(r.order);
   // Inside the gap the IMU and the radar still come, in time: 4 s at 200 Hz.
   std::size_t imu_in_gap = 0;
   for (const auto& [t, stream] : r.order) {
