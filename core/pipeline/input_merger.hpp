@@ -23,15 +23,13 @@
 #include <limits>
 #include <optional>
 
+#include "core/common/stream_watermark.hpp"
 #include "core/common/time.hpp"
 
 namespace lrodom::core {
 
 enum class InputStream : std::uint8_t { kImu, kRadar, kLidar };
 inline constexpr std::size_t kInputStreams = 3;
-
-// A stream that will deliver nothing more (the end of a capture).
-inline constexpr TimeNs kStreamFinished = std::numeric_limits<TimeNs>::max();
 
 struct StreamView {
   std::optional<TimeNs> head;  // the oldest unread item's key (a scan: its end), if any

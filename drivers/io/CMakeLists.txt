@@ -4,6 +4,8 @@ add_library(lrodom_drivers_io STATIC
   socket_options.cpp
   udp_socket_source.cpp
   socketcan_source.cpp
+  replay_pacer.cpp
+  lidar_datagram_source.cpp
   lidar_driver_thread.cpp
   can_dispatcher.cpp
   can_frame_source.cpp

@@ -9,11 +9,13 @@ namespace lrodom::drivers::io {
 
 CanDriverThread::CanDriverThread(const CanDriverConfig& config,
                                  std::unique_ptr<CanFrameSource> source,
-                                 RadarScanRing& radar_ring, ImuSampleRing& imu_ring)
+                                 RadarScanRing& radar_ring, ImuSampleRing& imu_ring,
+                                 CanWatermarks watermarks)
     : config_(config),
       source_(std::move(source)),
       radar_ring_(radar_ring),
       imu_ring_(imu_ring),
+      watermarks_(watermarks),
       batch_(std::make_unique<std::array<can::CanFrame, kMaxCanBatch>>()) {
   if (config.buses.empty() || config.buses.size() > can::kMaxBuses) {
     throw std::invalid_argument("can: " + std::to_string(config.buses.size()) +
@@ -55,6 +57,8 @@ void CanDriverThread::run() noexcept {
     for (int i = 0; i < r.count; ++i) handle((*batch_)[static_cast<std::size_t>(i)]);
     if (r.status == CanSourceStatus::kEnd) {
       local_stats_.finished = true;
+      if (watermarks_.radar != nullptr) watermarks_.radar->finish();
+      if (watermarks_.imu != nullptr) watermarks_.imu->finish();
       break;
     }
     if (published_.due()) {
@@ -76,33 +80,43 @@ void CanDriverThread::handle(const can::CanFrame& frame) noexcept {
   }
   switch (dispatcher->dispatch(frame)) {
     case DispatchOutcome::kRadarScan:
-      count(push(radar_ring_, dispatcher->radar_scan()), local_stats_.radar_scans,
-            local_stats_.radar_scans_dropped);
+      count(push(radar_ring_, dispatcher->radar_scan(), watermarks_.radar),
+            local_stats_.radar_scans, local_stats_.radar_scans_dropped,
+            local_stats_.radar_scans_late);
       break;
     case DispatchOutcome::kImuSample:
-      count(push(imu_ring_, dispatcher->imu_sample()), local_stats_.imu_samples,
-            local_stats_.imu_samples_dropped);
+      count(push(imu_ring_, dispatcher->imu_sample(), watermarks_.imu), local_stats_.imu_samples,
+            local_stats_.imu_samples_dropped, local_stats_.imu_samples_late);
       break;
     case DispatchOutcome::kNothing:
       break;
   }
+  const core::TimeNs complete = frame.time_ns - config_.watermark_lookahead_ns;
+  if (watermarks_.radar != nullptr) watermarks_.radar->advance(complete);
+  if (watermarks_.imu != nullptr) watermarks_.imu->advance(complete);
 }
 
 template <typename Ring, typename Item>
-CanDriverThread::Push CanDriverThread::push(Ring& ring, const Item& item) noexcept {
-  if (ring.try_push(item)) return Push::kPushed;
-  if (!config_.wait_when_full) return Push::kDropped;
+CanDriverThread::Push CanDriverThread::push(Ring& ring, const Item& item,
+                                            core::StreamWatermark* watermark) noexcept {
+  if (watermark != nullptr && !watermark->admit(item.time_ns)) return Push::kLate;
+  bool pushed = ring.try_push(item);
+  if (!pushed && !config_.wait_when_full) return Push::kDropped;
   // Replay: the consumer sets the pace. Poll for room, but keep seeing a stop request.
-  while (!stop_requested_.load(std::memory_order_relaxed)) {
+  while (!pushed && !stop_requested_.load(std::memory_order_relaxed)) {
     std::this_thread::sleep_for(std::chrono::microseconds(200));
-    if (ring.try_push(item)) return Push::kPushed;
+    pushed = ring.try_push(item);
   }
-  return Push::kStopped;
+  if (!pushed) return Push::kStopped;
+  if (watermark != nullptr) watermark->advance(item.time_ns);
+  return Push::kPushed;
 }
 
-void CanDriverThread::count(Push outcome, std::uint64_t& pushed, std::uint64_t& dropped) noexcept {
+void CanDriverThread::count(Push outcome, std::uint64_t& pushed, std::uint64_t& dropped,
+                            std::uint64_t& late) noexcept {
   if (outcome == Push::kPushed) ++pushed;
   if (outcome == Push::kDropped) ++dropped;
+  if (outcome == Push::kLate) ++late;
   // kStopped: the thread is being stopped mid-replay; the item is neither delivered nor a loss.
 }
 

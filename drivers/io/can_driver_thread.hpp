@@ -2,7 +2,10 @@
 // The CAN path's thread: reads frames from one source (a SocketCAN bus live, or a candump log in
 // replay), dispatches each bus's frames to its radar and IMU decoders, and pushes completed
 // RadarScans and ImuSamples into their rings. Live, a full ring drops the newest item, counted;
-// in replay the thread waits for room instead, so nothing is lost.
+// in replay the thread waits for room instead, so nothing is lost. With watermarks (the input
+// merger's, core/common/stream_watermark.hpp) it keeps each stream in time order and says how
+// far it is complete: the log read up to a frame at T holds every radar cycle measured and every
+// IMU sample taken by T - watermark_lookahead_ns.
 
 #include <array>
 #include <atomic>
@@ -17,6 +20,7 @@
 #include "core/common/imu_sample.hpp"
 #include "core/common/radar_scan.hpp"
 #include "core/common/spsc_ring.hpp"
+#include "core/common/stream_watermark.hpp"
 #include "drivers/io/can_dispatcher.hpp"
 #include "drivers/io/can_frame_source.hpp"
 #include "drivers/io/published_stats.hpp"
@@ -31,6 +35,14 @@ struct CanDriverConfig {
   bool wait_when_full = false;               // replay: back-pressure instead of dropping
   int poll_timeout_ms = 100;                 // bounds how long stop() waits for the thread
   std::string thread_name = "lrodom-can";    // at most 15 characters (Linux limit)
+  // A radar cycle's list is on the bus for tens of milliseconds after its measurement.
+  core::TimeNs watermark_lookahead_ns = 60'000'000;
+};
+
+// The streams' watermarks the thread keeps, if any.
+struct CanWatermarks {
+  core::StreamWatermark* radar = nullptr;
+  core::StreamWatermark* imu = nullptr;
 };
 
 struct CanBusStats {
@@ -50,6 +62,10 @@ struct CanDriverStats {
   std::uint64_t radar_scans_dropped = 0;  // ring full (live)
   std::uint64_t imu_samples = 0;
   std::uint64_t imu_samples_dropped = 0;
+  // Behind their stream's watermark (a clock stepped back, a cycle longer on the bus than the
+  // look-ahead): not handed on.
+  std::uint64_t radar_scans_late = 0;
+  std::uint64_t imu_samples_late = 0;
   CanSourceCounters source;
   std::uint64_t loop_iterations = 0;  // advances while the thread is alive (a heartbeat)
   bool finished = false;              // a replay reached the end of its log
@@ -60,7 +76,8 @@ class CanDriverThread {
  public:
   // Throws std::invalid_argument for a bad configuration (start-up only).
   CanDriverThread(const CanDriverConfig& config, std::unique_ptr<CanFrameSource> source,
-                  RadarScanRing& radar_ring, ImuSampleRing& imu_ring);
+                  RadarScanRing& radar_ring, ImuSampleRing& imu_ring,
+                  CanWatermarks watermarks = {});
   ~CanDriverThread();
   CanDriverThread(const CanDriverThread&) = delete;
   CanDriverThread& operator=(const CanDriverThread&) = delete;
@@ -74,10 +91,11 @@ class CanDriverThread {
  private:
   void run() noexcept;
   void handle(const can::CanFrame& frame) noexcept;
-  enum class Push : std::uint8_t { kPushed, kDropped, kStopped };
+  enum class Push : std::uint8_t { kPushed, kDropped, kLate, kStopped };
   template <typename Ring, typename Item>
-  Push push(Ring& ring, const Item& item) noexcept;
-  static void count(Push outcome, std::uint64_t& pushed, std::uint64_t& dropped) noexcept;
+  Push push(Ring& ring, const Item& item, core::StreamWatermark* watermark) noexcept;
+  static void count(Push outcome, std::uint64_t& pushed, std::uint64_t& dropped,
+                    std::uint64_t& late) noexcept;
   void collect_stats() noexcept;  // the dispatchers' and the source's counters into local_stats_
 
 
@@ -85,6 +103,7 @@ class CanDriverThread {
   std::unique_ptr<CanFrameSource> source_;
   RadarScanRing& radar_ring_;
   ImuSampleRing& imu_ring_;
+  CanWatermarks watermarks_;
   std::vector<CanDispatcher> dispatchers_;                 // built once, never resized
   std::array<CanDispatcher*, 256> dispatcher_of_bus_{};     // by CanFrame::bus
   std::unique_ptr<std::array<can::CanFrame, kMaxCanBatch>> batch_;

@@ -11,6 +11,7 @@
 
 #include "drivers/can/can_frame.hpp"
 #include "drivers/capture/candump_reader.hpp"
+#include "drivers/io/replay_pacer.hpp"
 #include "drivers/io/socketcan_source.hpp"
 
 namespace lrodom::drivers::io {
@@ -63,15 +64,9 @@ class CandumpFrameSource final : public CanFrameSource {
   void copy_counters(CanSourceCounters& out) const noexcept override;
 
  private:
-  // How long until `frame` is due; zero or less when it is.
-  std::chrono::nanoseconds until_due(const can::CanFrame& frame) noexcept;
-
   std::unique_ptr<capture::CandumpReader> reader_;
-  double speed_;
+  ReplayPacer pacer_;
   std::optional<can::CanFrame> held_;  // read but not yet due
-  // The log time that was due at anchor_wall_time_: the first frame, or the last late one.
-  std::optional<core::TimeNs> anchor_log_time_;
-  std::chrono::steady_clock::time_point anchor_wall_time_{};
   bool ended_ = false;
   bool failed_ = false;
 };

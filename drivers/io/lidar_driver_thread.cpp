@@ -1,9 +1,7 @@
 #include "drivers/io/lidar_driver_thread.hpp"
 
-#include <poll.h>
 #include <pthread.h>
 
-#include <cerrno>
 #include <chrono>
 #include <string>
 #include <thread>
@@ -13,14 +11,38 @@
 namespace lrodom::drivers::io {
 namespace {
 
-// 8 x 64 datagrams: about 0.7 s of VLP-16 data per loop at most.
-constexpr int kMaxBatchesPerLoop = 8;
+// A replay waiting for room in the ring checks this often (a scan takes milliseconds to use).
+constexpr std::chrono::microseconds kFullRingPoll{200};
 
 }  // namespace
 
 std::unique_ptr<LidarDriverThread> LidarDriverThread::open(const LidarDriverConfig& config,
-                                                           LidarScanRing& ring,
-                                                           std::string& error) {
+                                                           LidarScanRing& ring, std::string& error,
+                                                           core::StreamWatermark* watermark) {
+  UdpOpenResult data = UdpSocketSource::open(config.data);
+  if (!data.source) {
+    error = data.error;
+    return nullptr;
+  }
+  std::optional<UdpSocketSource> position;
+  if (config.position) {
+    UdpOpenResult opened = UdpSocketSource::open(*config.position);
+    if (!opened.source) {
+      error = opened.error;
+      return nullptr;
+    }
+    position = std::move(opened.source);
+  }
+  auto source = std::make_unique<UdpLidarSource>(std::move(*data.source), std::move(position));
+  const std::uint16_t port = source->data_port();
+  auto thread = create(config, std::move(source), ring, error, watermark);
+  if (thread) thread->data_port_ = port;
+  return thread;
+}
+
+std::unique_ptr<LidarDriverThread> LidarDriverThread::create(
+    const LidarDriverConfig& config, std::unique_ptr<LidarDatagramSource> source,
+    LidarScanRing& ring, std::string& error, core::StreamWatermark* watermark) {
   // The producer owns the ring until start(), so it may look at a slot: scans are assembled in
   // the slots themselves and cannot hold more than a slot does.
   const core::LidarScan* slot = ring.try_claim();
@@ -36,30 +58,17 @@ std::unique_ptr<LidarDriverThread> LidarDriverThread::open(const LidarDriverConf
             " exceeds the ring's slots (" + std::to_string(slot->capacity()) + " points)";
     return nullptr;
   }
-  UdpOpenResult data = UdpSocketSource::open(config.data);
-  if (!data.source) {
-    error = data.error;
-    return nullptr;
-  }
-  std::optional<UdpSocketSource> position;
-  if (config.position) {
-    UdpOpenResult opened = UdpSocketSource::open(*config.position);
-    if (!opened.source) {
-      error = opened.error;
-      return nullptr;
-    }
-    position = std::move(opened.source);
-  }
   return std::unique_ptr<LidarDriverThread>(
-      new LidarDriverThread(effective, ring, std::move(*data.source), std::move(position)));
+      new LidarDriverThread(effective, std::move(source), ring, watermark));
 }
 
-LidarDriverThread::LidarDriverThread(const LidarDriverConfig& config, LidarScanRing& ring,
-                                     UdpSocketSource data, std::optional<UdpSocketSource> position)
+LidarDriverThread::LidarDriverThread(const LidarDriverConfig& config,
+                                     std::unique_ptr<LidarDatagramSource> source,
+                                     LidarScanRing& ring, core::StreamWatermark* watermark)
     : config_(config),
-      sink_(ring),
-      data_(std::move(data)),
-      position_(std::move(position)),
+      source_(std::move(source)),
+      watermark_(watermark),
+      sink_(*this, ring),
       assembler_(config.assembler, sink_),
       batch_(std::make_unique<std::array<ReceivedDatagram, kMaxBatch>>()) {}
 
@@ -81,24 +90,44 @@ void LidarDriverThread::stop() {
 
 LidarDriverStats LidarDriverThread::stats() const { return published_.read(); }
 
+core::LidarScan* LidarDriverThread::RingSink::begin_scan() noexcept {
+  slot_ = ring_.try_claim();
+  // Relaxed: the stop flag carries no data.
+  while (slot_ == nullptr && owner_.config_.wait_when_full &&
+         !owner_.stop_requested_.load(std::memory_order_relaxed)) {
+    std::this_thread::sleep_for(kFullRingPoll);
+    slot_ = ring_.try_claim();
+  }
+  return slot_;
+}
+
+void LidarDriverThread::RingSink::publish_scan() noexcept {
+  core::StreamWatermark* w = owner_.watermark_;
+  if (w != nullptr && !w->admit(slot_->end_ns)) {
+    // Not committed: the slot is claimed again for the next scan.
+    ++owner_.local_stats_.scans_late;
+    return;
+  }
+  ring_.commit();
+  if (w != nullptr) w->advance(slot_->end_ns);
+}
+
 void LidarDriverThread::run() noexcept {
-  std::array<pollfd, 2> fds{};
-  fds[0] = {data_.fd(), POLLIN, 0};
-  const nfds_t count = position_ ? 2 : 1;
-  if (position_) fds[1] = {position_->fd(), POLLIN, 0};
   while (!stop_requested_.load(std::memory_order_relaxed)) {
     ++local_stats_.loop_iterations;
-    const int ready = ::poll(fds.data(), count, config_.poll_timeout_ms);
-    bool ok = ready >= 0 || errno == EINTR;
-    if (ready > 0) {
-      if (fds[0].revents != 0) ok = drain_data() && ok;
-      if (count == 2 && fds[1].revents != 0) ok = drain_position() && ok;
+    const LidarSourceRead r = source_->read(*batch_, ports_, config_.poll_timeout_ms);
+    for (int i = 0; i < r.count; ++i) {
+      const ReceivedDatagram& d = (*batch_)[static_cast<std::size_t>(i)];
+      if (ports_[static_cast<std::size_t>(i)] == LidarPort::kPosition) {
+        handle_position(d);
+        continue;
+      }
+      assembler_.add_packet(d.bytes(), d.receive_time_ns);
+      advance_watermark();
     }
-    if (!ok) {
-      // A failing poll or socket returns at once, every time: without a wait the loop would
-      // spin a core. One poll timeout keeps the stop flag seen as promptly as ever.
-      ++local_stats_.wait_errors;
-      std::this_thread::sleep_for(std::chrono::milliseconds(config_.poll_timeout_ms));
+    if (r.status == LidarSourceStatus::kEnd) {
+      local_stats_.finished = true;
+      break;
     }
     if (published_.due()) {
       collect_stats();
@@ -106,47 +135,32 @@ void LidarDriverThread::run() noexcept {
     }
   }
   assembler_.flush();
+  if (watermark_ != nullptr && local_stats_.finished) watermark_->finish();
   collect_stats();
   local_stats_.stopped = true;
   published_.publish_final(local_stats_);
 }
 
-bool LidarDriverThread::drain_data() noexcept {
-  // Take what is queued, a batch at a time, but at most kMaxBatchesPerLoop: under a flood the
-  // loop must still come round to the stop flag, the position socket and the stats.
-  for (int batch = 0; batch < kMaxBatchesPerLoop; ++batch) {
-    const ReceiveResult r = data_.receive_batch(*batch_, 0);
-    if (r.status == ReceiveStatus::kError) return false;
-    if (r.status != ReceiveStatus::kOk || r.count == 0) return true;
-    for (int i = 0; i < r.count; ++i) {
-      const ReceivedDatagram& d = (*batch_)[static_cast<std::size_t>(i)];
-      assembler_.add_packet(d.bytes(), d.receive_time_ns);
-    }
-    if (r.count < static_cast<int>(kMaxBatch)) return true;
+void LidarDriverThread::handle_position(const ReceivedDatagram& d) noexcept {
+  velodyne::PositionPacket p{};
+  if (velodyne::parse_position_packet(d.bytes(), p) != velodyne::PacketStatus::kOk) {
+    ++local_stats_.position_malformed;
+    return;
   }
-  return true;
+  ++local_stats_.position_packets;
+  local_stats_.last_pps_status = p.pps_status_raw;
 }
 
-bool LidarDriverThread::drain_position() noexcept {
-  const ReceiveResult r = position_->receive_batch(*batch_, 0);
-  if (r.status == ReceiveStatus::kError) return false;
-  if (r.status != ReceiveStatus::kOk) return true;
-  for (int i = 0; i < r.count; ++i) {
-    velodyne::PositionPacket p{};
-    if (velodyne::parse_position_packet((*batch_)[static_cast<std::size_t>(i)].bytes(), p) !=
-        velodyne::PacketStatus::kOk) {
-      ++local_stats_.position_malformed;
-      continue;
-    }
-    ++local_stats_.position_packets;
-    local_stats_.last_pps_status = p.pps_status_raw;
+void LidarDriverThread::advance_watermark() noexcept {
+  if (watermark_ == nullptr) return;
+  // Every scan still to come ends at or after this bound (scan_assembler.hpp).
+  if (const std::optional<core::TimeNs> t = assembler_.unpublished_end_bound()) {
+    watermark_->advance(*t - 1);
   }
-  return true;
 }
 
 void LidarDriverThread::collect_stats() noexcept {
-  local_stats_.data_socket = data_.counters();
-  if (position_) local_stats_.position_socket = position_->counters();
+  source_->copy_counters(local_stats_.source);
   local_stats_.assembler = assembler_.stats();
 }
 

@@ -1,10 +1,12 @@
 #pragma once
-// The live LiDAR path: a named thread that reads Velodyne data (and position) datagrams from UDP
-// sockets, assembles revolutions in place in ring slots and publishes them to the consumer. A
-// full ring drops the newest scan, counted; the sockets' own buffers absorb short stalls.
+// The LiDAR path's thread: reads Velodyne data (and position) datagrams from a source (the
+// sensor's UDP sockets live, or a pcap in replay), assembles revolutions in place in ring slots
+// and publishes them to the consumer. Live, a full ring drops the newest scan, counted, and the
+// sockets' own buffers absorb short stalls; in replay the thread waits for room instead, so
+// nothing is lost. With a watermark (the input merger's, core/common/stream_watermark.hpp) it
+// keeps the stream in time order and says how far it is complete.
 
 #include <atomic>
-#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -13,6 +15,8 @@
 
 #include "core/common/lidar_scan.hpp"
 #include "core/common/spsc_ring.hpp"
+#include "core/common/stream_watermark.hpp"
+#include "drivers/io/lidar_datagram_source.hpp"
 #include "drivers/io/published_stats.hpp"
 #include "drivers/io/udp_socket_source.hpp"
 #include "drivers/velodyne/scan_assembler.hpp"
@@ -22,35 +26,42 @@ namespace lrodom::drivers::io {
 using LidarScanRing = core::SpscRing<core::LidarScan>;
 
 struct LidarDriverConfig {
-  UdpSourceConfig data;                     // set port to 2368 for a real sensor
-  std::optional<UdpSourceConfig> position;  // port 8308; nullopt: do not listen
+  UdpSourceConfig data;                     // live: set port to 2368 for a real sensor
+  std::optional<UdpSourceConfig> position;  // live: port 8308; nullopt: do not listen
   velodyne::ScanAssemblerConfig assembler;
-  int poll_timeout_ms = 100;                // bounds how long stop() waits for the thread
+  bool wait_when_full = false;               // replay: back-pressure instead of dropping
+  int poll_timeout_ms = 100;                 // bounds how long stop() waits for the thread
   std::string thread_name = "lrodom-lidar";  // at most 15 characters (Linux limit)
 };
 
 // A copy of the driver's counters, taken at some moment while it runs.
 struct LidarDriverStats {
-  UdpSourceCounters data_socket;
-  UdpSourceCounters position_socket;
+  LidarSourceCounters source;
   velodyne::ScanAssemblerStats assembler;
   std::uint64_t position_packets = 0;
   std::uint64_t position_malformed = 0;
   std::uint8_t last_pps_status = 0;  // velodyne::PpsStatus of the last position packet
+  // Scans that ended before the watermark had already passed (the sensor's clock stepped back):
+  // not handed on.
+  std::uint64_t scans_late = 0;
   std::uint64_t loop_iterations = 0;  // advances while the thread is alive (a heartbeat)
-  // poll() or a socket read failed (not a timeout, not a signal): the loop waited one poll
-  // timeout before trying again, so a broken socket costs no CPU.
-  std::uint64_t wait_errors = 0;
-  bool stopped = false;  // the thread has ended; these are its final counts
+  bool finished = false;              // a replay reached the end of its capture
+  bool stopped = false;               // the thread has ended; these are its final counts
 };
 
 class LidarDriverThread {
  public:
-  // Opens the sockets. Scans are assembled in the ring's slots (all of one capacity), so
-  // assembler.scan_capacity must not exceed it; 0 takes the slots' capacity. Returns nullptr
-  // and sets `error` when that does not hold or a socket cannot be opened.
+  // Live: opens the sockets of config.data and config.position. Returns nullptr and sets
+  // `error` when a socket cannot be opened or the ring does not fit (below).
   static std::unique_ptr<LidarDriverThread> open(const LidarDriverConfig& config,
-                                                 LidarScanRing& ring, std::string& error);
+                                                 LidarScanRing& ring, std::string& error,
+                                                 core::StreamWatermark* watermark = nullptr);
+  // Any source (a replay, a test's). Scans are assembled in the ring's slots (all of one
+  // capacity), so assembler.scan_capacity must not exceed it; 0 takes the slots' capacity.
+  static std::unique_ptr<LidarDriverThread> create(const LidarDriverConfig& config,
+                                                   std::unique_ptr<LidarDatagramSource> source,
+                                                   LidarScanRing& ring, std::string& error,
+                                                   core::StreamWatermark* watermark = nullptr);
   ~LidarDriverThread();
   LidarDriverThread(const LidarDriverThread&) = delete;
   LidarDriverThread& operator=(const LidarDriverThread&) = delete;
@@ -61,34 +72,38 @@ class LidarDriverThread {
 
   // Safe from any thread.
   LidarDriverStats stats() const;
-  std::uint16_t data_port() const noexcept { return data_.info().local_port; }
+  // The live data socket's port as bound (0 for other sources).
+  std::uint16_t data_port() const noexcept { return data_port_; }
 
  private:
+  // Hands the assembler ring slots; keeps the stream behind the watermark.
   class RingSink : public velodyne::ScanSink {
    public:
-    explicit RingSink(LidarScanRing& ring) : ring_(ring) {}
-    core::LidarScan* begin_scan() noexcept override { return ring_.try_claim(); }
-    void publish_scan() noexcept override { ring_.commit(); }
+    RingSink(LidarDriverThread& owner, LidarScanRing& ring) : owner_(owner), ring_(ring) {}
+    core::LidarScan* begin_scan() noexcept override;
+    void publish_scan() noexcept override;
 
    private:
+    LidarDriverThread& owner_;
     LidarScanRing& ring_;
+    core::LidarScan* slot_ = nullptr;
   };
 
-  LidarDriverThread(const LidarDriverConfig& config, LidarScanRing& ring, UdpSocketSource data,
-                    std::optional<UdpSocketSource> position);
+  LidarDriverThread(const LidarDriverConfig& config, std::unique_ptr<LidarDatagramSource> source,
+                    LidarScanRing& ring, core::StreamWatermark* watermark);
   void run() noexcept;
-  // Both return false when the socket read failed.
-  bool drain_data() noexcept;
-  bool drain_position() noexcept;
-  void collect_stats() noexcept;  // the sockets' and the assembler's counters into local_stats_
-
+  void handle_position(const ReceivedDatagram& d) noexcept;
+  void advance_watermark() noexcept;  // after each data packet
+  void collect_stats() noexcept;      // the source's and the assembler's counters
 
   LidarDriverConfig config_;
+  std::unique_ptr<LidarDatagramSource> source_;
+  core::StreamWatermark* watermark_;
+  std::uint16_t data_port_ = 0;
   RingSink sink_;
-  UdpSocketSource data_;
-  std::optional<UdpSocketSource> position_;
   velodyne::ScanAssembler assembler_;
   std::unique_ptr<std::array<ReceivedDatagram, kMaxBatch>> batch_;
+  std::array<LidarPort, kMaxBatch> ports_{};
   LidarDriverStats local_stats_;
 
   // Relaxed: a flag with no data attached; the thread sees it within one poll timeout.

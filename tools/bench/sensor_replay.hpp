@@ -23,7 +23,7 @@
 #include "core/common/lidar_scan.hpp"
 #include "core/common/radar_scan.hpp"
 #include "core/pipeline/input_merger.hpp"
-#include "core/pipeline/stream_watermark.hpp"
+#include "core/common/stream_watermark.hpp"
 #include "drivers/capture/candump_reader.hpp"
 #include "drivers/capture/pcap_udp_reader.hpp"
 #include "drivers/io/can_dispatcher.hpp"

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "core/common/spsc_ring.hpp"
-#include "core/pipeline/stream_watermark.hpp"
+#include "core/common/stream_watermark.hpp"
 
 namespace lrodom::core {
 namespace {

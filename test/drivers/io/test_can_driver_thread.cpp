@@ -96,6 +96,41 @@ TEST(CanDriverThread, ReplayWithBackPressureLosesNothing) {
   std::filesystem::remove(log);
 }
 
+TEST(CanDriverThread, WatermarksFollowTheLogAndRefuseWhatComesBehindThem) {
+  // 10 cycles, then the log's clock steps back 10 s for 4 more: those 4 cycles (and their IMU
+  // samples) are behind what the watermarks already promised, so they must not be handed on.
+  test::MixedBus stream = test::mixed_bus(10);
+  const test::MixedBus behind =
+      test::mixed_bus(4, 1'800'000'000LL * core::kNsPerSec - 10 * core::kNsPerSec);
+  stream.frames.insert(stream.frames.end(), behind.frames.begin(), behind.frames.end());
+  const std::string log = write_log(stream, "lrodom-can-watermark");
+  RadarScanRing radar(32);
+  ImuSampleRing imu(256);
+  core::StreamWatermark radar_watermark;
+  core::StreamWatermark imu_watermark;
+  CanDriverConfig config = one_bus();
+  config.wait_when_full = true;
+  CanDriverThread driver(config, replay(log, 0.0), radar, imu,
+                         {&radar_watermark, &imu_watermark});
+  driver.start();
+  ASSERT_TRUE(wait_for([&] { return driver.stats().finished; }));
+  driver.stop();
+  const CanDriverStats s = driver.stats();
+  EXPECT_EQ(s.radar_scans, 10u);
+  EXPECT_EQ(s.radar_scans_late, 4u);
+  EXPECT_EQ(s.imu_samples, 100u);
+  EXPECT_EQ(s.imu_samples_late, 40u);
+  EXPECT_EQ(radar_watermark.watermark(), core::kStreamFinished);
+  EXPECT_EQ(imu_watermark.watermark(), core::kStreamFinished);
+  core::TimeNs last = 0;
+  core::RadarScan r;
+  while (radar.try_pop(r)) {
+    EXPECT_GT(r.time_ns, last);
+    last = r.time_ns;
+  }
+  std::filesystem::remove(log);
+}
+
 TEST(CanDriverThread, LiveFullRingsDropTheNewestAndCountThem) {
   const test::MixedBus stream = test::mixed_bus(10);
   const std::string log = write_log(stream, "lrodom-can-drop");

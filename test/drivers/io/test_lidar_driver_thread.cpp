@@ -134,11 +134,81 @@ TEST(LidarDriverThread, LoopbackDeliversTheSameScansAsTheCapture) {
     }
   }
   const LidarDriverStats stats = driver->stats();
-  EXPECT_EQ(stats.data_socket.datagrams, 84u);
-  EXPECT_EQ(stats.data_socket.truncated, 0u);
-  EXPECT_EQ(stats.data_socket.without_kernel_timestamp, 0u);
+  EXPECT_EQ(stats.source.data_socket.datagrams, 84u);
+  EXPECT_EQ(stats.source.data_socket.truncated, 0u);
+  EXPECT_EQ(stats.source.data_socket.without_kernel_timestamp, 0u);
   EXPECT_EQ(stats.assembler.scans_published, 2u);
   EXPECT_GT(stats.loop_iterations, 0u);
+}
+
+std::unique_ptr<LidarDatagramSource> pcap_source(double speed) {
+  const std::array<std::uint16_t, 2> ports = {2368, 8308};
+  std::string error;
+  auto reader = capture::PcapUdpReader::open("test/data/hdl32e_real_capture.pcap", ports, error);
+  EXPECT_NE(reader, nullptr) << error;
+  return std::make_unique<PcapLidarSource>(std::move(reader), 2368, speed);
+}
+
+TEST(LidarDriverThread, PcapReplayWithBackPressureGivesTheCapturesScansInOrder) {
+  const Payloads payloads = real_capture_payloads();
+  CopySink offline;
+  velodyne::ScanAssemblerConfig assembler_config;
+  assembler_config.model = core::LidarModel::kVlp16;
+  velodyne::ScanAssembler assembler(assembler_config, offline);
+  for (std::size_t i = 0; i < payloads.data.size(); ++i) {
+    assembler.add_packet(payloads.data[i], payloads.data_times[i]);
+  }
+  assembler.flush();
+  ASSERT_EQ(offline.scans.size(), 2u);
+
+  LidarScanRing ring = make_ring(1, 60000);  // one slot: the replay must wait for the reader
+  LidarDriverConfig config = loopback_config();
+  config.wait_when_full = true;
+  core::StreamWatermark watermark;
+  std::string error;
+  auto driver = LidarDriverThread::create(config, pcap_source(0.0), ring, error, &watermark);
+  ASSERT_NE(driver, nullptr) << error;
+  driver->start();
+  std::vector<core::TimeNs> ends;
+  ASSERT_TRUE(wait_for([&] {
+    if (const LidarScan* s = ring.try_front()) {
+      // The watermark is at or past a scan once it is in the ring, and short of the next one.
+      EXPECT_GE(watermark.watermark(), s->end_ns);
+      ends.push_back(s->end_ns);
+      ring.release();
+    }
+    return driver->stats().finished && ends.size() == 2;
+  }));
+  driver->stop();
+  ASSERT_EQ(ends.size(), 2u);
+  EXPECT_EQ(ends[0], offline.scans[0]->end_ns);
+  EXPECT_EQ(ends[1], offline.scans[1]->end_ns);
+  EXPECT_EQ(watermark.watermark(), core::kStreamFinished);
+  EXPECT_EQ(watermark.late(), 0u);
+  const LidarDriverStats stats = driver->stats();
+  ASSERT_TRUE(stats.source.replay.has_value());
+  EXPECT_EQ(stats.source.replay->datagrams, 100u);
+  EXPECT_FALSE(stats.source.replay_failed);
+  EXPECT_EQ(stats.assembler.data_packets, 84u);
+  EXPECT_EQ(stats.assembler.scans_dropped, 0u);
+  EXPECT_EQ(stats.position_packets, 16u);
+  EXPECT_EQ(stats.scans_late, 0u);
+  EXPECT_TRUE(stats.stopped);
+}
+
+TEST(LidarDriverThread, PacedPcapReplayTakesAsLongAsTheRecording) {
+  LidarScanRing ring = make_ring(4, 60000);
+  std::string error;
+  auto driver = LidarDriverThread::create(loopback_config(), pcap_source(1.0), ring, error);
+  ASSERT_NE(driver, nullptr) << error;
+  const auto start = std::chrono::steady_clock::now();
+  driver->start();
+  ASSERT_TRUE(wait_for([&] { return driver->stats().finished; }));
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  driver->stop();
+  // The capture spans 0.110 s; the stats are published every 50 ms, so allow for that late.
+  EXPECT_GE(s, 0.100);
+  EXPECT_EQ(driver->stats().assembler.data_packets, 84u);
 }
 
 TEST(LidarDriverThread, FullRingDropsTheNewestScansAndCountsThem) {
@@ -198,7 +268,7 @@ TEST(LidarDriverThread, StoppingPublishesTheFinalCountsWhileReadersPoll) {
   // The revolution in progress, flushed by stop(), partial.
   EXPECT_EQ(final_stats.assembler.scans_published, running.assembler.scans_published + 1);
   EXPECT_EQ(final_stats.assembler.partial_scans, running.assembler.partial_scans + 1);
-  EXPECT_EQ(final_stats.wait_errors, 0u);
+  EXPECT_EQ(final_stats.source.wait_errors, 0u);
 }
 
 TEST(LidarDriverThread, ThreadIsNamedAndPositionPacketsAreCounted) {

@@ -1,5 +1,5 @@
 #pragma once
-// The producer's side of the input merger's watermark, shared between one producer thread and
+// The producer's side of the input merger's watermark (core/pipeline/input_merger.hpp), shared between one producer thread and
 // the core thread: the producer publishes how far its stream is complete, and keeps its stream
 // in key order by refusing an item that comes after the watermark already passed its key.
 //
@@ -17,9 +17,11 @@
 #include <limits>
 
 #include "core/common/time.hpp"
-#include "core/pipeline/input_merger.hpp"
 
 namespace lrodom::core {
+
+// A stream that will deliver nothing more (the end of a capture).
+inline constexpr TimeNs kStreamFinished = std::numeric_limits<TimeNs>::max();
 
 class StreamWatermark {
  public:

@@ -1,0 +1,55 @@
+#include "drivers/io/replay_pacer.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+namespace lrodom::drivers::io {
+namespace {
+
+constexpr double kMinSpeed = 0.01;
+constexpr double kMaxSpeed = 1000.0;
+constexpr double kMaxWaitNs = 1e15;  // 11.6 days: longer pauses in a log are not waited out
+// An item this late restarts the pacing from itself.
+constexpr std::chrono::milliseconds kLateSlack{50};
+
+}  // namespace
+
+ReplayPacer::ReplayPacer(double speed, const char* what) : speed_(speed) {
+  if (!(speed == 0.0 || (speed >= kMinSpeed && speed <= kMaxSpeed))) {
+    throw std::invalid_argument(std::string(what) + ": " + std::to_string(speed) +
+                                " is not 0 (as fast as possible) or in [0.01, 1000]");
+  }
+}
+
+std::chrono::nanoseconds ReplayPacer::until_due(core::TimeNs log_time) noexcept {
+  if (speed_ == 0.0) return std::chrono::nanoseconds(0);
+  const auto now = std::chrono::steady_clock::now();
+  if (!anchor_log_time_) {
+    anchor_log_time_ = log_time;
+    anchor_wall_time_ = now;
+    return std::chrono::nanoseconds(0);
+  }
+  // In double and clamped, so a log whose times jump by centuries cannot overflow.
+  const double elapsed =
+      std::clamp(static_cast<double>(log_time - *anchor_log_time_) / speed_, 0.0, kMaxWaitNs);
+  const auto due = anchor_wall_time_ + std::chrono::nanoseconds(static_cast<std::int64_t>(elapsed));
+  const auto wait = due - now;
+  if (wait < -kLateSlack) {
+    anchor_log_time_ = log_time;
+    anchor_wall_time_ = now;
+    return std::chrono::nanoseconds(0);
+  }
+  return wait;
+}
+
+bool ReplayPacer::wait_until_due(core::TimeNs log_time, int timeout_ms) noexcept {
+  const auto wait = until_due(log_time);
+  if (wait.count() <= 0) return true;
+  const auto limit = timeout_ms < 0 ? wait : std::chrono::milliseconds(timeout_ms);
+  std::this_thread::sleep_for(std::min<std::chrono::nanoseconds>(wait, limit));
+  return wait <= limit;
+}
+
+}  // namespace lrodom::drivers::io
