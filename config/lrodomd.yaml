@@ -181,3 +181,22 @@ odometry:
     max_scan_points: 60000      # deskew buffer (a VLP-16 turn is about 29,000 points)
     max_radar_points: 256
     pose_history: 1024          # IMU-rate poses kept for deskew (5 s at 200 Hz)
+
+# How the daemon runs. A privilege it is refused (SCHED_FIFO or mlockall without CAP_SYS_NICE /
+# CAP_IPC_LOCK or the matching rlimits) is a warning at start-up; it runs on without it.
+runtime:
+  scan_budget_ms: 50            # core time per scan; a scan over it is an overrun (counted)
+  lock_memory: false            # mlockall once everything is allocated: no page faults later
+  threads:                      # priority 0: the normal scheduler; 1..99: SCHED_FIFO
+    lidar: {priority: 0, cpus: []}      # cpus: the CPUs it may run on ([] : any)
+    can: {priority: 0, cpus: []}
+    core: {priority: 0, cpus: []}
+    publisher: {priority: 0, cpus: []}
+  rings:                        # capacities, powers of two
+    lidar_scans: 4              # whole revolutions (a slot holds the model's worst case)
+    radar_cycles: 64
+    imu_samples: 1024           # 5 s at 200 Hz
+    poses: 64
+
+logging:
+  level: info                   # trace, debug, info, warn, error

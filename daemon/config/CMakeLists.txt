@@ -8,8 +8,11 @@ add_library(lrodom_daemon_config STATIC
   extrinsic.cpp
   sensors_config.cpp
   odometry_config.cpp
+  runtime_config.cpp
+  driver_settings.cpp
   lrodomd_config.cpp)
 target_include_directories(lrodom_daemon_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lrodom_daemon_config
-  PUBLIC lrodom_core_pipeline lrodom_drivers_xsens yaml-cpp Eigen3::Eigen)
+  PUBLIC lrodom_core_pipeline lrodom_drivers_velodyne lrodom_drivers_smartmicro
+         lrodom_drivers_xsens yaml-cpp Eigen3::Eigen)
 lrodom_target_warnings(lrodom_daemon_config)

@@ -22,6 +22,10 @@ LrodomdConfig read_document(YAML::Node root, const std::string& name) {
   c.sensors = read_sensors(sensors);
   YamlMap odometry = top.map("odometry");
   c.odometry = read_odometry(odometry);
+  YamlMap runtime = top.map("runtime");
+  c.runtime = read_runtime(runtime);
+  YamlMap logging = top.map("logging");
+  c.logging = read_logging(logging);
   top.finish();
   c.resolved = root;
   return c;

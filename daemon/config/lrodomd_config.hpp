@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/pipeline/odometry_pipeline.hpp"
+#include "daemon/config/runtime_config.hpp"
 #include "daemon/config/sensors_config.hpp"
 
 namespace lrodom::daemon {
@@ -15,6 +16,8 @@ namespace lrodom::daemon {
 struct LrodomdConfig {
   SensorsConfig sensors;
   core::PipelineConfig odometry;
+  RuntimeConfig runtime;
+  LoggingConfig logging;
   // The document with every default written in: what the daemon runs with, key by key.
   YAML::Node resolved;
 };

@@ -8,14 +8,14 @@ namespace {
 
 drivers::io::CanBusConfig bus_config(const ReplayConfig& c) {
   drivers::io::CanBusConfig bus;
-  bus.radar = c.radar;
-  bus.imu = c.imu;
+  bus.radar = c.drivers.radar;
+  bus.imu = c.drivers.imu;
   return bus;
 }
 
 std::size_t scan_capacity(const ReplayConfig& c) {
   return drivers::velodyne::ScanAssembler::worst_case_points(
-      c.lidar.model.value_or(core::LidarModel::kUnknown));
+      c.drivers.lidar.model.value_or(core::LidarModel::kUnknown));
 }
 
 }  // namespace
@@ -24,13 +24,13 @@ SensorReplay::SensorReplay(const std::string& pcap_path, const std::string& can_
                            const ReplayConfig& config)
     : config_(config), sink_(scan_capacity(config)), dispatcher_(bus_config(config)) {
   std::string error;
-  const std::array<std::uint16_t, 1> ports = {config_.lidar_port};
+  const std::array<std::uint16_t, 1> ports = {config_.drivers.lidar_data_port};
   pcap_ = drivers::capture::PcapUdpReader::open(pcap_path, ports, error);
   if (!pcap_) throw std::runtime_error(error);
-  const std::array<drivers::capture::CandumpBus, 1> buses = {{{config_.can_interface, 0}}};
+  const std::array<drivers::capture::CandumpBus, 1> buses = {{{config_.drivers.can_interface, 0}}};
   can_ = drivers::capture::CandumpReader::open(can_path, buses, error);
   if (!can_) throw std::runtime_error(error);
-  assembler_ = std::make_unique<drivers::velodyne::ScanAssembler>(config_.lidar, sink_);
+  assembler_ = std::make_unique<drivers::velodyne::ScanAssembler>(config_.drivers.lidar, sink_);
 }
 
 const core::LidarScan* SensorReplay::next() {
@@ -123,8 +123,8 @@ void SensorReplay::read_can() {
     case drivers::io::DispatchOutcome::kNothing:
       break;
   }
-  radar.advance(frame.time_ns - config_.can_lookahead_ns);
-  imu.advance(frame.time_ns - config_.can_lookahead_ns);
+  radar.advance(frame.time_ns - config_.drivers.can_lookahead_ns);
+  imu.advance(frame.time_ns - config_.drivers.can_lookahead_ns);
 }
 
 template <typename Item>

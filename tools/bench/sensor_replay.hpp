@@ -9,7 +9,7 @@
 // same order. Replays are deterministic: no threads, no clocks.
 //
 // The watermarks: the CAN log read up to time T holds every radar cycle measured and every IMU
-// sample taken by T - can_lookahead_ns; the pcap read up to a packet holds every scan that ends
+// sample taken by T - drivers.can_lookahead_ns; the pcap read up to a packet holds every scan that ends
 // before the scan assembler's bound on the ends still to come. A scan or cycle that comes after its stream's watermark
 // passed it (a clock stepping back) is not handed on, and counted.
 
@@ -23,6 +23,7 @@
 #include "core/common/lidar_scan.hpp"
 #include "core/common/radar_scan.hpp"
 #include "core/pipeline/input_merger.hpp"
+#include "daemon/config/driver_settings.hpp"
 #include "core/common/stream_watermark.hpp"
 #include "drivers/capture/candump_reader.hpp"
 #include "drivers/capture/pcap_udp_reader.hpp"
@@ -32,15 +33,7 @@
 namespace lrodom::bench {
 
 struct ReplayConfig {
-  drivers::velodyne::ScanAssemblerConfig lidar;
-  std::uint16_t lidar_port = 2368;
-  std::string can_interface = "can0";
-  drivers::smartmicro::RadarCycleConfig radar;
-  drivers::xsens::ImuSampleAssemblerConfig imu;
-  core::TimeNs can_lookahead_ns = 60'000'000;
-  // The input merger's wait after a scan's end for the IMU sample past it (input_merger.hpp):
-  // two IMU periods, set from the IMU's rate.
-  core::TimeNs scan_wait_ns = 10'000'000;
+  daemon::DriverSettings drivers;
   std::size_t radar_history = 8;                // radar scans kept, newest last
   core::TimeNs imu_history_ns = 2'000'000'000;  // IMU samples kept behind the newest
 };
@@ -108,7 +101,7 @@ class SensorReplay {
   std::function<void(const core::ImuSample&)> on_imu_;
   bool pcap_done_ = false;
   bool can_done_ = false;
-  core::InputMerger merger_{config_.scan_wait_ns};
+  core::InputMerger merger_{config_.drivers.scan_wait_ns};
   std::array<core::StreamWatermark, core::kInputStreams> watermarks_;
   std::deque<core::RadarScan> radar_queue_;  // decoded, not yet released
   std::deque<core::ImuSample> imu_queue_;

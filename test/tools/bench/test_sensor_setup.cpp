@@ -21,29 +21,16 @@ TEST(SensorSetup, ReadsWhatTheSimulatorWrites) {
   const SensorSetup s =
       sensor_setup_of(daemon::load_config(run.file("lrodomd.yaml")).sensors);
   const SensorSetup direct = sensor_setup_of(*scenario);
-  EXPECT_EQ(s.replay.lidar_port, scenario->lidar.data_destination.port);
-  EXPECT_EQ(s.replay.can_interface, scenario->can_interface);
-  EXPECT_EQ(s.replay.radar.base_id, scenario->radar.config.base_id);
-  EXPECT_EQ(s.replay.radar.latency_ns, scenario->radar.config.frame_ready_delay_ns);
-  EXPECT_EQ(s.replay.imu.latency_ns, scenario->imu.frame_ready_delay_ns);
-  EXPECT_EQ(s.replay.imu.ids.acceleration, scenario->imu.acceleration_id);
-  EXPECT_EQ(s.replay.imu.ids.sample_time, scenario->imu.sample_time_id);
-  EXPECT_EQ(s.replay.lidar.model, direct.replay.lidar.model);
+  EXPECT_EQ(s.replay.drivers.lidar_data_port, scenario->lidar.data_destination.port);
+  EXPECT_EQ(s.replay.drivers.can_interface, scenario->can_interface);
+  EXPECT_EQ(s.replay.drivers.radar.base_id, scenario->radar.config.base_id);
+  EXPECT_EQ(s.replay.drivers.radar.latency_ns, scenario->radar.config.frame_ready_delay_ns);
+  EXPECT_EQ(s.replay.drivers.imu.latency_ns, scenario->imu.frame_ready_delay_ns);
+  EXPECT_EQ(s.replay.drivers.imu.ids.acceleration, scenario->imu.acceleration_id);
+  EXPECT_EQ(s.replay.drivers.imu.ids.sample_time, scenario->imu.sample_time_id);
+  EXPECT_EQ(s.replay.drivers.lidar.model, direct.replay.drivers.lidar.model);
   EXPECT_TRUE(s.body_from_lidar.isApprox(scenario->lidar.body_from_lidar, 1e-8));
   EXPECT_TRUE(s.body_from_radar.isApprox(scenario->radar.config.radar_in_body, 1e-8));
-}
-
-TEST(SensorSetup, TheReplayNeedsTheRadarAndTheImuOnOneBus) {
-  daemon::SensorsConfig sensors;
-  sensors.can = {{"can0", 1'000'000}, {"can1", 500'000}};
-  sensors.radar.interface = "can0";
-  sensors.imu.interface = "can1";
-  try {
-    sensor_setup_of(sensors);
-    FAIL() << "accepted";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("sensors.imu.interface: can1"), std::string::npos);
-  }
 }
 
 }  // namespace

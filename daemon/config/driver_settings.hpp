@@ -1,0 +1,35 @@
+#pragma once
+// What the drivers need from lrodomd.yaml's `sensors:` section, in their own config types: one
+// mapping for the daemon's driver threads and the bench's single-threaded replay alike.
+
+#include <cstdint>
+#include <string>
+
+#include "core/common/time.hpp"
+#include "daemon/config/sensors_config.hpp"
+#include "drivers/smartmicro/radar_cycle_assembler.hpp"
+#include "drivers/velodyne/scan_assembler.hpp"
+#include "drivers/xsens/imu_sample_assembler.hpp"
+
+namespace lrodom::daemon {
+
+struct DriverSettings {
+  drivers::velodyne::ScanAssemblerConfig lidar;
+  std::uint16_t lidar_data_port = 2368;
+  std::uint16_t lidar_position_port = 8308;
+  std::string can_interface;  // the radar's and the IMU's bus
+  drivers::smartmicro::RadarCycleConfig radar;
+  drivers::xsens::ImuSampleAssemblerConfig imu;
+  // The input merger's wait after a scan's end for the IMU sample past it: two IMU periods
+  // (core/pipeline/input_merger.hpp).
+  core::TimeNs scan_wait_ns = 10'000'000;
+  // The CAN log or bus read up to T holds every radar cycle measured and IMU sample taken by
+  // T minus this: a radar list is on the bus for tens of milliseconds after its measurement.
+  core::TimeNs can_lookahead_ns = 60'000'000;
+};
+
+// Throws ConfigError when the sensors cannot be read as configured: today's CAN path reads one
+// bus, so the radar and the IMU must share it.
+DriverSettings driver_settings_of(const SensorsConfig& sensors);
+
+}  // namespace lrodom::daemon
