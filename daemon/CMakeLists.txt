@@ -1,1 +1,7 @@
 add_subdirectory(config)
+# The fuzz build needs only the libraries its targets link (the runtime links tools/eval's TUM
+# writer, which that build leaves out).
+if(NOT LRODOM_FUZZ)
+  add_subdirectory(runtime)
+  add_subdirectory(app)
+endif()

@@ -1,6 +1,7 @@
 #include "daemon/config/driver_settings.hpp"
 
 #include <cmath>
+#include <string>
 
 #include "daemon/config/config_error.hpp"
 
@@ -25,6 +26,35 @@ DriverSettings driver_settings_of(const SensorsConfig& sensors) {
   out.imu.sensor_sends_sample_time = sensors.imu.sends_sample_time;
   out.scan_wait_ns = std::llround(2e9 / sensors.imu.rate_hz);
   return out;
+}
+
+namespace {
+
+// Items a stream brings in twice the look-ahead, rounded up.
+std::size_t items_in_two_lookaheads(double rate_hz, core::TimeNs lookahead_ns) {
+  // Less a hair, so that 2 x 200 Hz x 60 ms is 24 rather than 24.000000000000004 rounded up.
+  const double items = 2.0 * rate_hz * static_cast<double>(lookahead_ns) / 1e9;
+  return static_cast<std::size_t>(std::ceil(items - 1e-9));
+}
+
+void check_ring(const char* key, std::size_t capacity, double rate_hz, const char* stream,
+                core::TimeNs lookahead_ns) {
+  const std::size_t least = items_in_two_lookaheads(rate_hz, lookahead_ns) + 1;
+  if (capacity >= least) return;
+  throw ConfigError(std::string(key) + ": " + std::to_string(capacity) +
+                    " is not allowed (at least " + std::to_string(least) + ": the " + stream +
+                    "'s rate over twice the CAN look-ahead of " +
+                    std::to_string(lookahead_ns / 1'000'000) + " ms)");
+}
+
+}  // namespace
+
+void check_ring_capacities(const RuntimeConfig& runtime, const SensorsConfig& sensors,
+                           const DriverSettings& drivers) {
+  check_ring("runtime.rings.imu_samples", runtime.imu_ring, sensors.imu.rate_hz, "IMU",
+             drivers.can_lookahead_ns);
+  check_ring("runtime.rings.radar_cycles", runtime.radar_ring, sensors.radar.cycle_rate_hz,
+             "radar", drivers.can_lookahead_ns);
 }
 
 }  // namespace lrodom::daemon

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/common/time.hpp"
+#include "daemon/config/runtime_config.hpp"
 #include "daemon/config/sensors_config.hpp"
 #include "drivers/smartmicro/radar_cycle_assembler.hpp"
 #include "drivers/velodyne/scan_assembler.hpp"
@@ -31,5 +32,13 @@ struct DriverSettings {
 // Throws ConfigError when the sensors cannot be read as configured: today's CAN path reads one
 // bus, so the radar and the IMU must share it.
 DriverSettings driver_settings_of(const SensorsConfig& sensors);
+
+// Throws ConfigError when the CAN streams' rings are too small for the look-ahead. The CAN
+// thread is the producer of both: the radar's and the IMU's watermarks trail the log by the
+// look-ahead, so the core takes an item only once the other stream has come that far. A ring
+// that holds less than twice the look-ahead of its stream fills while the core waits for the
+// other stream, and the CAN thread, waiting for room, never delivers it.
+void check_ring_capacities(const RuntimeConfig& runtime, const SensorsConfig& sensors,
+                           const DriverSettings& drivers);
 
 }  // namespace lrodom::daemon

@@ -87,6 +87,8 @@ class CanDriverThread {
 
   // Safe from any thread.
   CanDriverStats stats() const;
+  // For the daemon to set the thread's scheduling and CPU set after start().
+  std::thread::native_handle_type native_handle() { return thread_.native_handle(); }
 
  private:
   void run() noexcept;

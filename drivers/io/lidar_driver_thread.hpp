@@ -72,6 +72,8 @@ class LidarDriverThread {
 
   // Safe from any thread.
   LidarDriverStats stats() const;
+  // For the daemon to set the thread's scheduling and CPU set after start().
+  std::thread::native_handle_type native_handle() { return thread_.native_handle(); }
   // The live data socket's port as bound (0 for other sources).
   std::uint16_t data_port() const noexcept { return data_port_; }
 

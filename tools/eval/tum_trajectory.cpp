@@ -159,17 +159,19 @@ Trajectory read_tum_file(const std::string& path) {
   return read_tum(in, path);
 }
 
+void write_tum_pose(std::ostream& out, const StampedPose& pose) {
+  const Eigen::Vector3d& p = pose.position;
+  const Eigen::Quaterniond& q = pose.orientation;
+  // 17 significant digits give every double back exactly, and bound the line's length.
+  char line[256];
+  const int length = std::snprintf(
+      line, sizeof line, "%s %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
+      format_seconds(pose.time_ns).c_str(), p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w());
+  out.write(line, length);
+}
+
 void write_tum(std::ostream& out, const Trajectory& trajectory) {
-  for (const StampedPose& pose : trajectory) {
-    const Eigen::Vector3d& p = pose.position;
-    const Eigen::Quaterniond& q = pose.orientation;
-    // 17 significant digits give every double back exactly, and bound the line's length.
-    char line[256];
-    const int length = std::snprintf(
-        line, sizeof line, "%s %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
-        format_seconds(pose.time_ns).c_str(), p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w());
-    out.write(line, length);
-  }
+  for (const StampedPose& pose : trajectory) write_tum_pose(out, pose);
 }
 
 }  // namespace lrodom::eval

@@ -33,5 +33,7 @@ Trajectory read_tum_file(const std::string& path);
 // Times with all nine decimals and numbers to 17 significant digits, so reading the output gives
 // the same nanoseconds and doubles back.
 void write_tum(std::ostream& out, const Trajectory& trajectory);
+// One line of it, for writers that stream poses as they come (lrodomd's --tum-out).
+void write_tum_pose(std::ostream& out, const StampedPose& pose);
 
 }  // namespace lrodom::eval

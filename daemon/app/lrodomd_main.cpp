@@ -1,0 +1,144 @@
+// lrodomd: the odometry daemon. Start-up order (DESIGN.md): configuration and logger, every ring
+// and buffer preallocated, mlockall, the threads; then this thread supervises: it waits for
+// SIGINT or SIGTERM (or a replay's end), reports counters of trouble at a limited rate, and
+// shuts the threads down in order.
+
+#include <signal.h>
+#include <sysexits.h>
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "daemon/app/command_line.hpp"
+#include "daemon/app/counter_log.hpp"
+#include "daemon/app/logging.hpp"
+#include "daemon/app/trouble_counters.hpp"
+#include "daemon/config/config_error.hpp"
+#include "daemon/config/lrodomd_config.hpp"
+#include "daemon/runtime/runtime.hpp"
+#include "daemon/runtime/thread_setup.hpp"
+
+namespace lrodom::daemon {
+namespace {
+
+constexpr auto kSupervisorPeriod = std::chrono::milliseconds(200);
+constexpr auto kCounterPeriod = std::chrono::seconds(1);
+
+void report(const RuntimeSummary& s, double wall_s) {
+  const CoreStats& c = s.core;
+  const double span_s = c.scans > 1 ? 1e-9 * static_cast<double>(c.last_scan_ns - c.first_scan_ns)
+                                    : 0.0;
+  spdlog::info(
+      "{} scans ({} partial left out), {} radar cycles, {} IMU samples; {} poses written; "
+      "{:.1f} s of data in {:.1f} s ({:.1f}x real time)",
+      c.scans, c.partial_scans, c.radar_cycles, c.imu_samples, s.publisher.poses_written, span_s,
+      wall_s, wall_s > 0.0 ? span_s / wall_s : 0.0);
+  spdlog::info("core time per scan: median {:.2f} ms, p99 {:.2f} ms, max {:.2f} ms; {} over the "
+               "budget",
+               c.scan_ms_p50, c.scan_ms_p99, c.scan_ms_max, c.overruns);
+}
+
+int run(const CommandLine& cl) {
+  LrodomdConfig config;
+  try {
+    config = load_config(cl.config_path);
+    // What the drivers cannot run is a configuration error too.
+    check_ring_capacities(config.runtime, config.sensors, driver_settings_of(config.sensors));
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    // The loader's messages name the file; the checks after it name only the key.
+    const bool named = what.rfind(cl.config_path, 0) == 0;
+    std::fprintf(stderr, "lrodomd: %s%s\n", named ? "" : (cl.config_path + ": ").c_str(),
+                 what.c_str());
+    return EX_CONFIG;
+  }
+  if (cl.check_only) {
+    std::printf("%s: ok\n", cl.config_path.c_str());
+    return EX_OK;
+  }
+  set_up_logging(cl.log_level.value_or(config.logging.level));
+
+  // Every thread inherits this mask, so the signals wait for sigtimedwait here.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+
+  std::unique_ptr<Runtime> runtime;
+  try {
+    runtime = std::make_unique<Runtime>(config, cl.replay, cl.tum_out);
+  } catch (const ConfigError& e) {
+    spdlog::error("{}: {}", cl.config_path, e.what());
+    return EX_CONFIG;
+  } catch (const InputError& e) {
+    spdlog::error("{}", e.what());
+    return EX_NOINPUT;
+  } catch (const OutputError& e) {
+    spdlog::error("{}", e.what());
+    return EX_CANTCREAT;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return EX_UNAVAILABLE;
+  }
+  if (config.runtime.lock_memory) {
+    if (const std::string w = lock_memory(); !w.empty()) spdlog::warn("{}", w);
+  }
+  const auto started = std::chrono::steady_clock::now();
+  for (const std::string& w : runtime->start()) spdlog::warn("{}", w);
+  spdlog::info("running: {}", cl.replay ? "replay of " + cl.replay->pcap + " and " +
+                                              cl.replay->candump
+                                        : std::string("live"));
+
+  CounterLog counters;
+  auto next_counters = started;
+  for (;;) {
+    timespec wait{0, std::chrono::nanoseconds(kSupervisorPeriod).count()};
+    const int sig = sigtimedwait(&signals, nullptr, &wait);
+    if (sig == SIGINT || sig == SIGTERM) {
+      spdlog::info("stopping on {}", sig == SIGINT ? "SIGINT" : "SIGTERM");
+      break;
+    }
+    if (cl.replay && runtime->replay_done()) break;
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= next_counters) {
+      for_each_trouble_counter(runtime->summary(), [&](std::string_view what, std::uint64_t n) {
+        counters.update(what, n, now);
+      });
+      next_counters = now + kCounterPeriod;
+    }
+  }
+  runtime->shutdown();
+  const RuntimeSummary summary = runtime->summary();
+  const auto now = std::chrono::steady_clock::now();
+  for_each_trouble_counter(summary, [&](std::string_view what, std::uint64_t n) {
+    counters.update(what, n, now + std::chrono::hours(1));  // the last word: every change
+  });
+  report(summary, std::chrono::duration<double>(now - started).count());
+  return EX_OK;
+}
+
+}  // namespace
+}  // namespace lrodom::daemon
+
+int main(int argc, char** argv) {
+  using namespace lrodom::daemon;
+  CommandLine cl;
+  try {
+    cl = parse_command_line(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "lrodomd: %s\n%s", e.what(), kUsage);
+    return EX_USAGE;
+  }
+  if (cl.help) {
+    std::printf("%s", kUsage);
+    return EX_OK;
+  }
+  return run(cl);
+}

@@ -1,0 +1,11 @@
+# lrodomd's threads and rings: the core thread, the publisher thread, their assembly with the
+# driver threads, and the real-time set-up the configuration asks for.
+add_library(lrodom_daemon_runtime STATIC
+  thread_setup.cpp
+  core_thread.cpp
+  publisher_thread.cpp
+  runtime.cpp)
+target_include_directories(lrodom_daemon_runtime PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(lrodom_daemon_runtime
+  PUBLIC lrodom_daemon_config lrodom_core_pipeline lrodom_drivers_io lrodom_eval Threads::Threads)
+lrodom_target_warnings(lrodom_daemon_runtime)

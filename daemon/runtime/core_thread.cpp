@@ -1,0 +1,151 @@
+#include "daemon/runtime/core_thread.hpp"
+
+#include <chrono>
+
+namespace lrodom::daemon {
+namespace {
+
+// Nothing releasable: wait this long before looking again. Short against a 10 Hz scan, long
+// enough not to spin a core.
+constexpr std::chrono::microseconds kIdleWait{200};
+
+core::TimeNs steady_now_ns() noexcept {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+}  // namespace
+
+CoreThread::CoreThread(const CoreThreadConfig& config, CoreInputs inputs, PoseRing& poses)
+    : config_(config),
+      in_(inputs),
+      poses_(poses),
+      pipeline_(std::make_unique<core::OdometryPipeline>(config.pipeline, config.body_from_lidar,
+                                                         config.body_from_radar)),
+      merger_(config.scan_wait_ns) {}
+
+CoreThread::~CoreThread() { stop(); }
+
+void CoreThread::start() {
+  if (thread_.joinable()) return;
+  thread_ = std::thread([this] { run(); });
+}
+
+void CoreThread::stop() {
+  if (!thread_.joinable()) return;
+  stop_requested_.store(true, std::memory_order_relaxed);
+  thread_.join();
+}
+
+void CoreThread::join() {
+  if (thread_.joinable()) thread_.join();
+}
+
+std::array<core::StreamView, core::kInputStreams> CoreThread::views() noexcept {
+  std::array<core::StreamView, core::kInputStreams> v;
+  // Each watermark before its ring's head (stream_watermark.hpp).
+  v[0].watermark = in_.imu_watermark.watermark();
+  if (const core::ImuSample* s = in_.imu.try_front()) v[0].head = s->time_ns;
+  v[1].watermark = in_.radar_watermark.watermark();
+  if (const core::RadarScan* r = in_.radar.try_front()) v[1].head = r->time_ns;
+  v[2].watermark = in_.lidar_watermark.watermark();
+  if (const core::LidarScan* l = in_.lidar.try_front()) v[2].head = l->end_ns;
+  return v;
+}
+
+void CoreThread::run() noexcept {
+  while (!stop_requested_.load(std::memory_order_relaxed)) {
+    ++local_stats_.loop_iterations;
+    const std::array<core::StreamView, core::kInputStreams> v = views();
+    const std::optional<core::InputStream> next = merger_.next(v);
+    if (!next) {
+      if (core::InputMerger::all_finished(v)) {
+        local_stats_.finished = true;
+        break;
+      }
+      if (published_.due()) {
+        collect_stats();
+        published_.publish_now_and_then(local_stats_);
+      }
+      std::this_thread::sleep_for(kIdleWait);
+      continue;
+    }
+    const bool counting = config_.allocation_counter && local_stats_.scans >= kWarmupScans;
+    const std::uint64_t before = counting ? config_.allocation_counter() : 0;
+    take(*next);
+    if (counting) local_stats_.allocations_after_warmup += config_.allocation_counter() - before;
+    if (published_.due()) {
+      collect_stats();
+      published_.publish_now_and_then(local_stats_);
+    }
+  }
+  collect_stats();
+  local_stats_.stopped = true;
+  published_.publish_final(local_stats_);
+  // Release: every output pushed above happens-before a reader that sees finished().
+  finished_.store(local_stats_.finished, std::memory_order_release);
+}
+
+void CoreThread::take(core::InputStream stream) noexcept {
+  switch (stream) {
+    case core::InputStream::kImu:
+      pipeline_->add_imu(*in_.imu.try_front());
+      in_.imu.release();
+      ++local_stats_.imu_samples;
+      break;
+    case core::InputStream::kRadar:
+      pipeline_->add_radar(*in_.radar.try_front());
+      in_.radar.release();
+      ++local_stats_.radar_cycles;
+      break;
+    case core::InputStream::kLidar:
+      take_lidar();
+      break;
+  }
+}
+
+void CoreThread::take_lidar() noexcept {
+  const core::LidarScan& scan = *in_.lidar.try_front();
+  if (scan.partial) {
+    // A revolution cut short deskews and matches as a fragment: the bench leaves it out too.
+    ++local_stats_.partial_scans;
+    in_.lidar.release();
+    return;
+  }
+  const core::TimeNs start = steady_now_ns();
+  const core::LioOutput& out = pipeline_->add_lidar(scan);
+  const core::TimeNs took = steady_now_ns() - start;
+  if (local_stats_.scans == 0) local_stats_.first_scan_ns = scan.end_ns;
+  local_stats_.last_scan_ns = scan.end_ns;
+  in_.lidar.release();  // the scan is the producer's again: not used below
+  ++local_stats_.scans;
+  scan_times_.add(took);
+  max_scan_ns_ = std::max(max_scan_ns_, took);
+  local_stats_.last_scan_ms = 1e-6 * static_cast<double>(took);
+  local_stats_.overruns += took > config_.scan_budget_ns;
+  hand_on(out);
+}
+
+void CoreThread::hand_on(const core::LioOutput& out) noexcept {
+  bool pushed = poses_.try_push(out);
+  while (!pushed && config_.wait_when_full && !stop_requested_.load(std::memory_order_relaxed)) {
+    std::this_thread::sleep_for(kIdleWait);
+    pushed = poses_.try_push(out);
+  }
+  if (pushed) {
+    ++local_stats_.poses;
+  } else {
+    ++local_stats_.poses_dropped;
+  }
+}
+
+void CoreThread::collect_stats() noexcept {
+  local_stats_.scan_ms_p50 = 1e-6 * scan_times_.quantile_ns(0.5);
+  local_stats_.scan_ms_p99 = 1e-6 * scan_times_.quantile_ns(0.99);
+  local_stats_.scan_ms_max = 1e-6 * static_cast<double>(max_scan_ns_);
+  local_stats_.merger = merger_.stats();
+  local_stats_.pipeline = pipeline_->stats();
+}
+
+}  // namespace lrodom::daemon

@@ -1,0 +1,75 @@
+#include "daemon/runtime/publisher_thread.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "tools/eval/tum_trajectory.hpp"
+
+namespace lrodom::daemon {
+namespace {
+
+// Poses come at 10 Hz: a millisecond's wait adds nothing a subscriber would notice.
+constexpr std::chrono::milliseconds kIdleWait{1};
+
+}  // namespace
+
+PublisherThread::PublisherThread(PoseRing& poses, const CoreThread& core,
+                                 const std::string& tum_path)
+    : poses_(poses), core_(core) {
+  if (tum_path.empty()) return;
+  tum_.open(tum_path, std::ios::out | std::ios::trunc);
+  if (!tum_) throw std::runtime_error(tum_path + ": cannot be written");
+  writing_tum_ = true;
+}
+
+PublisherThread::~PublisherThread() { stop(); }
+
+void PublisherThread::start() {
+  if (thread_.joinable()) return;
+  thread_ = std::thread([this] { run(); });
+}
+
+void PublisherThread::stop() {
+  if (!thread_.joinable()) return;
+  stop_requested_.store(true, std::memory_order_relaxed);
+  thread_.join();
+}
+
+void PublisherThread::join() {
+  if (thread_.joinable()) thread_.join();
+}
+
+void PublisherThread::run() noexcept {
+  for (;;) {
+    ++local_stats_.loop_iterations;
+    // Read before the ring: once the core has finished, an empty ring stays empty.
+    const bool core_finished = core_.finished();
+    bool took = false;
+    while (const core::LioOutput* out = poses_.try_front()) {
+      publish(*out);
+      poses_.release();
+      took = true;
+    }
+    if (published_.due()) published_.publish_now_and_then(local_stats_);
+    if (core_finished || stop_requested_.load(std::memory_order_relaxed)) break;
+    if (!took) std::this_thread::sleep_for(kIdleWait);
+  }
+  local_stats_.stopped = true;
+  published_.publish_final(local_stats_);
+}
+
+void PublisherThread::publish(const core::LioOutput& out) noexcept {
+  ++local_stats_.outputs;
+  if (!writing_tum_ || !out.valid) return;
+  eval::write_tum_pose(tum_, {out.time_ns, out.position, out.orientation});
+  // Flushed per pose: a run stopped at any moment leaves whole lines.
+  tum_.flush();
+  if (tum_) {
+    ++local_stats_.poses_written;
+  } else {
+    ++local_stats_.write_errors;
+    tum_.clear();
+  }
+}
+
+}  // namespace lrodom::daemon

@@ -1,0 +1,57 @@
+#pragma once
+// The publisher thread: takes every output the core hands on and passes it on. Today the one
+// output is --tum-out, a TUM trajectory of the valid poses, each line flushed as written so a
+// stopped run leaves a whole file; DDS comes with part 2. The only thread that may allocate
+// while running (file buffers here, dds_write later).
+//
+// It ends once the core has finished and the ring is empty, or at stop().
+
+#include <atomic>
+#include <fstream>
+#include <string>
+#include <thread>
+
+#include "daemon/runtime/core_thread.hpp"
+#include "drivers/io/published_stats.hpp"
+
+namespace lrodom::daemon {
+
+struct PublisherStats {
+  std::uint64_t outputs = 0;      // taken from the ring
+  std::uint64_t poses_written = 0;  // valid ones, to --tum-out
+  std::uint64_t write_errors = 0;   // the file could not be written (disk full): counted, kept on
+  std::uint64_t loop_iterations = 0;  // a heartbeat
+  bool stopped = false;
+};
+
+class PublisherThread {
+ public:
+  // `tum_path` empty: no file. Throws std::runtime_error when it cannot be created.
+  PublisherThread(PoseRing& poses, const CoreThread& core, const std::string& tum_path);
+  ~PublisherThread();
+  PublisherThread(const PublisherThread&) = delete;
+  PublisherThread& operator=(const PublisherThread&) = delete;
+
+  void start();
+  void stop();  // ends the thread after what is in the ring now
+  void join();  // waits for it to end by itself (the core finished, the ring drained)
+
+  PublisherStats stats() const { return published_.read(); }
+  std::thread::native_handle_type native_handle() { return thread_.native_handle(); }
+
+ private:
+  void run() noexcept;
+  void publish(const core::LioOutput& out) noexcept;
+
+  PoseRing& poses_;
+  const CoreThread& core_;
+  std::ofstream tum_;
+  bool writing_tum_ = false;
+  PublisherStats local_stats_;
+  // Relaxed: a flag with no data attached.
+  std::atomic<bool> stop_requested_{false};
+  drivers::io::PublishedStats<PublisherStats> published_;
+  std::thread thread_;
+};
+
+}  // namespace lrodom::daemon

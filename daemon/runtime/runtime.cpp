@@ -1,0 +1,151 @@
+#include "daemon/runtime/runtime.hpp"
+
+#include <array>
+#include <stdexcept>
+
+#include "daemon/runtime/thread_setup.hpp"
+#include "drivers/capture/candump_reader.hpp"
+#include "drivers/capture/pcap_udp_reader.hpp"
+#include "drivers/io/can_frame_source.hpp"
+#include "drivers/io/lidar_datagram_source.hpp"
+
+namespace lrodom::daemon {
+namespace {
+
+core::LidarScan make_scan_slot(const DriverSettings& d) {
+  return core::LidarScan(drivers::velodyne::ScanAssembler::worst_case_points(
+      d.lidar.model.value_or(core::LidarModel::kUnknown)));
+}
+
+drivers::io::LidarDriverConfig lidar_config(const LrodomdConfig& c, const DriverSettings& d,
+                                            bool replay_at_full_speed) {
+  drivers::io::LidarDriverConfig l;
+  l.data.bind_address = c.sensors.lidar.bind_address;
+  l.data.port = d.lidar_data_port;
+  l.data.receive_buffer_bytes = static_cast<int>(c.sensors.lidar.receive_buffer_bytes);
+  l.position = l.data;
+  l.position->port = d.lidar_position_port;
+  l.assembler = d.lidar;
+  l.wait_when_full = replay_at_full_speed;
+  return l;
+}
+
+std::unique_ptr<drivers::io::LidarDatagramSource> pcap_source(const ReplayInputs& r,
+                                                              const DriverSettings& d) {
+  const std::array<std::uint16_t, 2> ports = {d.lidar_data_port, d.lidar_position_port};
+  std::string error;
+  auto reader = drivers::capture::PcapUdpReader::open(r.pcap, ports, error);
+  if (!reader) throw InputError(error);
+  return std::make_unique<drivers::io::PcapLidarSource>(std::move(reader), d.lidar_data_port,
+                                                        r.rate);
+}
+
+std::unique_ptr<drivers::io::CanFrameSource> candump_source(const ReplayInputs& r,
+                                                            const DriverSettings& d) {
+  const std::array<drivers::capture::CandumpBus, 1> buses = {{{d.can_interface, 0}}};
+  std::string error;
+  auto reader = drivers::capture::CandumpReader::open(r.candump, buses, error);
+  if (!reader) throw InputError(error);
+  return std::make_unique<drivers::io::CandumpFrameSource>(std::move(reader), r.rate);
+}
+
+// Live: a missing interface is not fatal; the source starts down and reopens with backoff.
+std::unique_ptr<drivers::io::CanFrameSource> socketcan_source(const DriverSettings& d) {
+  drivers::io::SocketCanSourceConfig s;
+  s.interface_name = d.can_interface;
+  s.bus = 0;
+  drivers::io::SocketCanOpenResult opened = drivers::io::SocketCanSource::open(s);
+  if (opened.source) {
+    return std::make_unique<drivers::io::SocketCanFrameSource>(std::move(*opened.source));
+  }
+  return std::make_unique<drivers::io::SocketCanFrameSource>(drivers::io::SocketCanSource(-1, s));
+}
+
+}  // namespace
+
+Runtime::Runtime(const LrodomdConfig& config, const std::optional<ReplayInputs>& replay,
+                 const std::string& tum_out, const RuntimeHooks& hooks)
+    : config_(config),
+      drivers_(driver_settings_of(config.sensors)),
+      lidar_ring_(config.runtime.lidar_ring, [&](std::size_t) { return make_scan_slot(drivers_); }),
+      radar_ring_(config.runtime.radar_ring),
+      imu_ring_(config.runtime.imu_ring),
+      pose_ring_(config.runtime.pose_ring) {
+  check_ring_capacities(config.runtime, config.sensors, drivers_);
+  const bool full_speed = replay && replay->rate == 0.0;
+  CoreThreadConfig core;
+  core.pipeline = config.odometry;
+  core.body_from_lidar = config.sensors.lidar.body_from_lidar;
+  core.body_from_radar = config.sensors.radar.body_from_radar;
+  core.scan_wait_ns = drivers_.scan_wait_ns;
+  core.scan_budget_ns = config.runtime.scan_budget_ns;
+  core.wait_when_full = full_speed;
+  core.allocation_counter = hooks.core_allocation_counter;
+  core_ = std::make_unique<CoreThread>(
+      core,
+      CoreInputs{lidar_ring_, lidar_watermark_, radar_ring_, radar_watermark_, imu_ring_,
+                 imu_watermark_},
+      pose_ring_);
+  try {
+    publisher_ = std::make_unique<PublisherThread>(pose_ring_, *core_, tum_out);
+  } catch (const std::runtime_error& e) {
+    throw OutputError(e.what());
+  }
+
+  drivers::io::CanDriverConfig can;
+  drivers::io::CanBusConfig bus;
+  bus.radar = drivers_.radar;
+  bus.imu = drivers_.imu;
+  can.buses = {bus};
+  can.wait_when_full = full_speed;
+  can.watermark_lookahead_ns = drivers_.can_lookahead_ns;
+  can_ = std::make_unique<drivers::io::CanDriverThread>(
+      can, replay ? candump_source(*replay, drivers_) : socketcan_source(drivers_), radar_ring_,
+      imu_ring_, drivers::io::CanWatermarks{&radar_watermark_, &imu_watermark_});
+
+  const drivers::io::LidarDriverConfig lidar = lidar_config(config, drivers_, full_speed);
+  std::string error;
+  lidar_ = replay ? drivers::io::LidarDriverThread::create(lidar, pcap_source(*replay, drivers_),
+                                                           lidar_ring_, error, &lidar_watermark_)
+                  : drivers::io::LidarDriverThread::open(lidar, lidar_ring_, error,
+                                                         &lidar_watermark_);
+  if (!lidar_) throw std::runtime_error(error);
+}
+
+Runtime::~Runtime() { shutdown(); }
+
+std::vector<std::string> Runtime::start() {
+  std::vector<std::string> warnings;
+  const auto apply = [&](pthread_t t, const char* name, const ThreadConfig& c) {
+    for (std::string& w : apply_thread_config(t, name, c)) warnings.push_back(std::move(w));
+  };
+  publisher_->start();
+  apply(publisher_->native_handle(), "lrodom-publish", config_.runtime.publisher_thread);
+  core_->start();
+  apply(core_->native_handle(), "lrodom-core", config_.runtime.core_thread);
+  can_->start();
+  apply(can_->native_handle(), "lrodom-can", config_.runtime.can_thread);
+  lidar_->start();
+  apply(lidar_->native_handle(), "lrodom-lidar", config_.runtime.lidar_thread);
+  return warnings;
+}
+
+void Runtime::shutdown() {
+  if (shut_down_) return;
+  shut_down_ = true;
+  lidar_->stop();
+  can_->stop();
+  // The producers are gone: whatever they pushed is all there will be. The streams now end
+  // where they are, so the core uses what is in the rings and finishes.
+  lidar_watermark_.finish();
+  radar_watermark_.finish();
+  imu_watermark_.finish();
+  core_->join();
+  publisher_->join();
+}
+
+RuntimeSummary Runtime::summary() const {
+  return {lidar_->stats(), can_->stats(), core_->stats(), publisher_->stats()};
+}
+
+}  // namespace lrodom::daemon

@@ -1,0 +1,96 @@
+#pragma once
+// lrodomd's threads and rings, assembled from its configuration, live or replaying captures:
+// the LiDAR thread (UDP, or a pcap) and the CAN thread (SocketCAN, or a candump log) fill the
+// rings, the core thread takes them in the input merger's order through the odometry pipeline,
+// the publisher thread passes the outputs on. A replay runs through exactly the same threads and
+// rings as a live run; only the sources differ, and a replay at full speed waits for room in a
+// full ring where a live run drops (and counts).
+//
+// Shutdown (a signal, or a replay's end): the drivers stop first, their streams are finished so
+// the core can use what is in the rings and end, then the publisher drains the poses.
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/common/stream_watermark.hpp"
+#include "daemon/config/driver_settings.hpp"
+#include "daemon/config/lrodomd_config.hpp"
+#include "daemon/runtime/core_thread.hpp"
+#include "daemon/runtime/publisher_thread.hpp"
+#include "drivers/io/can_driver_thread.hpp"
+#include "drivers/io/lidar_driver_thread.hpp"
+
+namespace lrodom::daemon {
+
+// A capture that cannot be read, and an output that cannot be created: the daemon's exit codes
+// tell them apart from a socket or device that cannot be opened (std::runtime_error).
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct ReplayInputs {
+  std::string pcap;
+  std::string candump;
+  double rate = 0.0;  // 0: as fast as the core goes; R: R times the recorded pace
+};
+
+// For tests: the core thread's allocation count (counting_operator_new.hpp's per-thread one).
+struct RuntimeHooks {
+  std::function<std::uint64_t()> core_allocation_counter;
+};
+
+struct RuntimeSummary {
+  drivers::io::LidarDriverStats lidar;
+  drivers::io::CanDriverStats can;
+  CoreStats core;
+  PublisherStats publisher;
+};
+
+class Runtime {
+ public:
+  // Opens the sources and preallocates every ring and buffer. Throws, naming what failed,
+  // InputError (a capture), OutputError (--tum-out), std::runtime_error (a socket that cannot be
+  // bound), ConfigError (a configuration the drivers cannot run).
+  Runtime(const LrodomdConfig& config, const std::optional<ReplayInputs>& replay,
+          const std::string& tum_out, const RuntimeHooks& hooks = {});
+  ~Runtime();
+  Runtime(const Runtime&) = delete;
+  Runtime& operator=(const Runtime&) = delete;
+
+  // Starts the threads (publisher, core, CAN, LiDAR), named, with the configured priorities
+  // and CPU sets; returns a warning for each refused one.
+  std::vector<std::string> start();
+  // The core has used every input of a replay (both captures read to their ends).
+  bool replay_done() const noexcept { return core_->finished(); }
+  // Stops the drivers, lets the core use what they delivered, drains the publisher. Idempotent.
+  void shutdown();
+
+  RuntimeSummary summary() const;
+
+ private:
+  LrodomdConfig config_;
+  DriverSettings drivers_;
+  drivers::io::LidarScanRing lidar_ring_;
+  drivers::io::RadarScanRing radar_ring_;
+  drivers::io::ImuSampleRing imu_ring_;
+  PoseRing pose_ring_;
+  core::StreamWatermark lidar_watermark_;
+  core::StreamWatermark radar_watermark_;
+  core::StreamWatermark imu_watermark_;
+  std::unique_ptr<CoreThread> core_;
+  std::unique_ptr<PublisherThread> publisher_;
+  std::unique_ptr<drivers::io::CanDriverThread> can_;
+  std::unique_ptr<drivers::io::LidarDriverThread> lidar_;
+  bool shut_down_ = false;
+};
+
+}  // namespace lrodom::daemon

@@ -1,0 +1,24 @@
+#pragma once
+// Real-time set-up the configuration asks for: a thread's SCHED_FIFO priority and CPU set, and
+// mlockall. Each is optional; a refusal (no CAP_SYS_NICE or RLIMIT_RTPRIO, no CAP_IPC_LOCK or
+// RLIMIT_MEMLOCK, a CPU that does not exist) comes back as a warning to log, and the daemon runs
+// on without it.
+
+#include <pthread.h>
+
+#include <string>
+#include <vector>
+
+#include "daemon/config/runtime_config.hpp"
+
+namespace lrodom::daemon {
+
+// Names the thread (15 characters at most, as Linux allows) and applies `config`; returns one
+// warning per refused setting, naming the thread and the reason.
+std::vector<std::string> apply_thread_config(pthread_t thread, const std::string& name,
+                                             const ThreadConfig& config);
+
+// mlockall(MCL_CURRENT | MCL_FUTURE); the warning when refused, else empty.
+std::string lock_memory();
+
+}  // namespace lrodom::daemon

@@ -1,0 +1,9 @@
+add_executable(test_daemon_app test_lrodomd_cli.cpp)
+target_link_libraries(test_daemon_app PRIVATE lrodom_sim_runner lrodom_sim_scenario lrodom_sim_labels
+                      GTest::gtest_main)
+target_compile_definitions(test_daemon_app PRIVATE LRODOMD_PATH="$<TARGET_FILE:lrodomd>"
+                           LRODOM_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+add_dependencies(test_daemon_app lrodomd)
+lrodom_target_warnings(test_daemon_app)
+gtest_discover_tests(test_daemon_app DISCOVERY_MODE PRE_TEST
+                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES TIMEOUT 600)

@@ -1,0 +1,195 @@
+// lrodomd as its users run it, a child process: --check-config, the exit codes of bad usage, a
+// bad configuration, a missing capture and an output that cannot be created; two replays giving
+// the same bytes; SIGTERM in the middle of a paced replay (exit 0, a whole TUM file); a capture
+// cut short (replayed to its end, the loss counted).
+
+#include <gtest/gtest.h>
+#include <sysexits.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+#include "test/daemon/app/child_process.hpp"
+#include "test/tools/sim/runner/check_scenario.hpp"
+#include "tools/sim/scenario/scenario_loader.hpp"
+
+namespace lrodom::daemon {
+namespace {
+
+using std::chrono::seconds;
+using test::ChildProcess;
+
+std::string temp(const std::string& name) {
+  return ::testing::TempDir() + "lrodomd-" + name + "-" + std::to_string(::getpid());
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_file(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+// 12 s of `carpark`.
+const sim::test::RunDir& run() {
+  static const auto scenario = sim::load_scenario("carpark", {.seed = 2, .duration_s = 12.0});
+  static const sim::test::RunDir dir(*scenario);
+  return dir;
+}
+
+struct Result {
+  int code;
+  std::string output;
+};
+
+Result lrodomd(const std::vector<std::string>& args) {
+  ChildProcess p(LRODOMD_PATH, args, temp("output"));
+  EXPECT_TRUE(p.spawned());
+  const std::optional<int> code = p.wait_for(seconds(120));
+  EXPECT_TRUE(code.has_value()) << "still running";
+  return {code.value_or(-1000), p.output()};
+}
+
+std::vector<std::string> replay_args(const std::string& tum) {
+  return {"--config", run().file("lrodomd.yaml"), "--replay-pcap", run().file("lidar.pcap"),
+          "--replay-candump", run().file("can.log"), "--tum-out", tum};
+}
+
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// Every line a TUM pose: eight numbers, the last line ended.
+bool whole_tum(const std::string& text) {
+  if (text.empty() || text.back() != '\n') return false;
+  std::istringstream lines(text);
+  std::string line;
+  while (std::getline(lines, line)) {
+    std::istringstream fields(line);
+    double v = 0.0;
+    int n = 0;
+    while (fields >> v) ++n;
+    if (n != 8 || !fields.eof()) return false;
+  }
+  return true;
+}
+
+TEST(LrodomdCli, CheckConfigSaysOkOrNamesTheKeyWithExit78) {
+  const Result ok = lrodomd({"--check-config", run().file("lrodomd.yaml")});
+  EXPECT_EQ(ok.code, 0);
+  EXPECT_TRUE(has(ok.output, "ok")) << ok.output;
+
+  const Result documented = lrodomd({"--check-config", LRODOM_CONFIG_DIR "/lrodomd.yaml"});
+  EXPECT_EQ(documented.code, 0) << documented.output;
+
+  const std::string bad = temp("bad.yaml");
+  write_file(bad, read_file(run().file("lrodomd.yaml")) + "runtime: {scan_budget_ms: -3}\n");
+  const Result refused = lrodomd({"--check-config", bad});
+  EXPECT_EQ(refused.code, EX_CONFIG);
+  EXPECT_TRUE(has(refused.output, "runtime.scan_budget_ms: -3 is not allowed")) << refused.output;
+
+  write_file(bad, read_file(run().file("lrodomd.yaml")) + "runtime: {rings: {imu_samples: 8}}\n");
+  const Result small = lrodomd({"--check-config", bad});
+  EXPECT_EQ(small.code, EX_CONFIG);
+  EXPECT_TRUE(has(small.output, bad + ": runtime.rings.imu_samples: 8 is not allowed (at least 25"))
+      << small.output;
+
+  write_file(bad, read_file(run().file("lrodomd.yaml")) + "odometry: {metod: lidar}\n");
+  const Result unknown = lrodomd({"--config", bad});
+  EXPECT_EQ(unknown.code, EX_CONFIG);
+  EXPECT_TRUE(has(unknown.output, "odometry.metod")) << unknown.output;
+  std::filesystem::remove(bad);
+
+  const Result missing = lrodomd({"--check-config", temp("absent.yaml")});
+  EXPECT_EQ(missing.code, EX_CONFIG);
+  EXPECT_TRUE(has(missing.output, "cannot be read")) << missing.output;
+}
+
+TEST(LrodomdCli, BadUsageMissingCapturesAndUnwritableOutputsHaveTheirExitCodes) {
+  EXPECT_EQ(lrodomd({}).code, EX_USAGE);
+  EXPECT_EQ(lrodomd({"--config"}).code, EX_USAGE);
+  EXPECT_EQ(lrodomd({"--config", run().file("lrodomd.yaml"), "--replay-pcap", "x"}).code,
+            EX_USAGE);
+  EXPECT_EQ(lrodomd({"--config", run().file("lrodomd.yaml"), "--rate", "fast"}).code, EX_USAGE);
+  const Result help = lrodomd({"--help"});
+  EXPECT_EQ(help.code, 0);
+  EXPECT_TRUE(has(help.output, "usage: lrodomd"));
+
+  std::vector<std::string> args = replay_args(temp("x.tum"));
+  args[3] = temp("absent.pcap");
+  const Result no_pcap = lrodomd(args);
+  EXPECT_EQ(no_pcap.code, EX_NOINPUT);
+  EXPECT_TRUE(has(no_pcap.output, temp("absent.pcap"))) << no_pcap.output;
+
+  const Result no_dir = lrodomd(replay_args(temp("no-such-dir") + "/out.tum"));
+  EXPECT_EQ(no_dir.code, EX_CANTCREAT);
+  EXPECT_TRUE(has(no_dir.output, "cannot be written")) << no_dir.output;
+}
+
+TEST(LrodomdCli, TwoReplaysGiveTheSameBytes) {
+  const std::string a = temp("a.tum");
+  const std::string b = temp("b.tum");
+  const Result first = lrodomd(replay_args(a));
+  const Result second = lrodomd(replay_args(b));
+  EXPECT_EQ(first.code, 0) << first.output;
+  EXPECT_EQ(second.code, 0) << second.output;
+  const std::string text = read_file(a);
+  EXPECT_TRUE(whole_tum(text));
+  EXPECT_GT(std::count(text.begin(), text.end(), '\n'), 80);
+  EXPECT_EQ(read_file(b), text);
+  EXPECT_TRUE(has(first.output, "x real time")) << first.output;
+  std::filesystem::remove(a);
+  std::filesystem::remove(b);
+}
+
+TEST(LrodomdCli, SigtermMidReplayExitsZeroWithAWholeFile) {
+  const std::string tum = temp("sigterm.tum");
+  std::vector<std::string> args = replay_args(tum);
+  args.insert(args.end(), {"--rate", "1.0"});
+  ChildProcess p(LRODOMD_PATH, args, temp("sigterm-output"));
+  ASSERT_TRUE(p.spawned());
+  // 12 s of data at the recorded pace: stop it after 7 s, once it has initialised and driven.
+  std::this_thread::sleep_for(seconds(7));
+  ASSERT_FALSE(p.wait_for(std::chrono::milliseconds(0)).has_value()) << p.output();
+  p.signal(SIGTERM);
+  const std::optional<int> code = p.wait_for(seconds(2));
+  ASSERT_TRUE(code.has_value()) << "not stopped within 2 s";
+  EXPECT_EQ(*code, 0) << p.output();
+  EXPECT_TRUE(has(p.output(), "stopping on SIGTERM")) << p.output();
+  const std::string text = read_file(tum);
+  EXPECT_TRUE(whole_tum(text));
+  const auto lines = std::count(text.begin(), text.end(), '\n');
+  EXPECT_GT(lines, 10);   // 5 s of poses after the 2 s of initialisation, less a margin
+  EXPECT_LT(lines, 100);  // not the whole 12 s
+  std::filesystem::remove(tum);
+}
+
+TEST(LrodomdCli, ACaptureCutShortIsReplayedToItsEndAndTheLossCounted) {
+  const std::string cut = temp("cut.pcap");
+  std::filesystem::copy_file(run().file("lidar.pcap"), cut,
+                             std::filesystem::copy_options::overwrite_existing);
+  // Half the file, ending in the middle of a record.
+  std::filesystem::resize_file(cut, std::filesystem::file_size(cut) / 2 + 37);
+  const std::string tum = temp("cut.tum");
+  std::vector<std::string> args = replay_args(tum);
+  args[3] = cut;
+  const Result r = lrodomd(args);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(whole_tum(read_file(tum)));
+  EXPECT_TRUE(has(r.output, "lidar capture: the file ends inside a record: 1 more (1 in all)"))
+      << r.output;
+  // The LiDAR ends half-way; the IMU (200 Hz) and the radar go on to the log's end.
+  EXPECT_TRUE(has(r.output, "2400 IMU samples")) << r.output;
+  std::filesystem::remove(cut);
+  std::filesystem::remove(tum);
+}
+
+}  // namespace
+}  // namespace lrodom::daemon

@@ -1,0 +1,7 @@
+# Its own binary: it replaces the global operator new to count the core thread's allocations.
+add_executable(test_daemon_runtime test_runtime_replay.cpp)
+target_link_libraries(test_daemon_runtime PRIVATE lrodom_daemon_runtime lrodom_bench
+                      lrodom_sim_runner lrodom_sim_labels GTest::gtest_main)
+lrodom_target_warnings(test_daemon_runtime)
+gtest_discover_tests(test_daemon_runtime DISCOVERY_MODE PRE_TEST
+                     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES TIMEOUT 900)
