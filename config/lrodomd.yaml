@@ -19,6 +19,7 @@ sensors:
     position_port: 8308         # UDP port of the position packets (PPS and NMEA status)
     rpm: 600                    # the motor's set speed, 300..1200; 10 % off is reported
     cut_azimuth_deg: 0          # a revolution starts when the head passes this azimuth
+    clock: free                 # free: no PPS, mapped onto the host clock (offset, drift); pps: used as is
     bind_address: 0.0.0.0       # local address the live sockets bind to
     receive_buffer_bytes: 4194304  # SO_RCVBUF asked for (the kernel may cap it)
     extrinsic:                  # required: the LiDAR's mount (this one: the simulator's)

@@ -1,5 +1,6 @@
 add_subdirectory(can)
 add_subdirectory(capture)
+add_subdirectory(clock)
 add_subdirectory(velodyne)
 add_subdirectory(smartmicro)
 add_subdirectory(xsens)

@@ -16,6 +16,9 @@ DriverSettings driver_settings_of(const SensorsConfig& sensors) {
   DriverSettings out;
   out.lidar.model = sensors.lidar.model;
   out.lidar.cut_azimuth_deg = sensors.lidar.cut_azimuth_deg;
+  if (sensors.lidar.clock == LidarClock::kFree) {
+    out.lidar.host_clock = drivers::velodyne::free_running_lidar_clock();
+  }
   out.lidar_data_port = sensors.lidar.data_port;
   out.lidar_position_port = sensors.lidar.position_port;
   out.can_interface = sensors.radar.interface;

@@ -57,6 +57,7 @@ LidarSensorConfig read_lidar(YamlMap m) {
   c.rpm = m.number("rpm", c.rpm, between(300.0, 1200.0, "rpm"));
   c.cut_azimuth_deg = m.number("cut_azimuth_deg", c.cut_azimuth_deg,
                                Range{0.0, 360.0, false, true, "deg"});
+  c.clock = m.enumeration("clock", c.clock, kLidarClockNames);
   c.bind_address = m.text("bind_address", c.bind_address);
   in_addr a{};
   if (inet_pton(AF_INET, c.bind_address.c_str(), &a) != 1) {

@@ -5,10 +5,12 @@
 // has no sensible default, and a wrong one would only show as a drifting trajectory.
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "core/common/enum_name.hpp"
 #include "core/common/lidar_model.hpp"
 #include "core/common/time.hpp"
 #include "drivers/xsens/imu_sample_assembler.hpp"
@@ -16,6 +18,12 @@
 namespace lrodom::daemon {
 
 class YamlMap;
+
+enum class LidarClock : std::uint8_t { kFree, kPps };
+inline constexpr std::array<core::EnumName<LidarClock>, 2> kLidarClockNames{{
+    {"free", LidarClock::kFree},
+    {"pps", LidarClock::kPps},
+}};
 
 struct LidarSensorConfig {
   core::LidarModel model = core::LidarModel::kVlp16;
@@ -30,6 +38,9 @@ struct LidarSensorConfig {
   // The motor's set speed; a measured revolution rate more than 10 % off it is reported.
   double rpm = 600.0;
   double cut_azimuth_deg = 0.0;  // a revolution starts when the head passes this
+  // free: no PPS, the sensor's clock is mapped onto the host base (offset and drift, as the
+  // IMU's); pps: the sensor is synchronised (PPS and GPRMC), its times are used as they are.
+  LidarClock clock = LidarClock::kFree;
   // Local address to bind and SO_RCVBUF request for the live socket.
   std::string bind_address = "0.0.0.0";
   std::uint32_t receive_buffer_bytes = 4U << 20;

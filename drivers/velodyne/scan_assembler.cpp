@@ -73,6 +73,7 @@ ScanAssembler::ScanAssembler(const ScanAssemblerConfig& config, ScanSink& sink)
     throw std::invalid_argument("model: unknown is not a decodable model");
   }
   cut_cdeg_ = wrap_once(cut_cdeg_);
+  if (config.host_clock) host_clock_.emplace(*config.host_clock);
 }
 
 PacketStatus ScanAssembler::add_packet(std::span<const std::uint8_t> payload,
@@ -117,6 +118,7 @@ PacketStatus ScanAssembler::add_packet(std::span<const std::uint8_t> payload,
   }
   note_gap(t);
   last_packet_time_ = t;
+  map_to_host(t, receive_time);
   last_packet_first_cdeg_ = packet_.blocks[0].azimuth_cdeg;
   ++stats_.data_packets;
 
@@ -185,6 +187,23 @@ TimeNs ScanAssembler::packet_time(const DataPacket& packet, TimeNs receive_time)
   // them one period apart.
   if (last_packet_time_ && t <= *last_packet_time_) return *last_packet_time_ + period_ns();
   return t;
+}
+
+ClockMapperConfig free_running_lidar_clock() noexcept {
+  ClockMapperConfig c;
+  c.tick_ns = 1;
+  c.counter_bits = 64;
+  return c;
+}
+
+void ScanAssembler::map_to_host(TimeNs t, TimeNs receive_time) noexcept {
+  if (!host_clock_) return;
+  // The sensor sends a packet after its last firing: that instant, not the first, is the one
+  // the receive time follows by the network's delay.
+  const TimeNs last_firing = t + period_ns();
+  const ClockMapping m = host_clock_->observe(static_cast<std::uint64_t>(last_firing), receive_time);
+  host_offset_ns_ = m.host_ns - last_firing;
+  stats_.host_clock = host_clock_->stats();
 }
 
 void ScanAssembler::restart_timeline() noexcept {
@@ -315,6 +334,7 @@ void ScanAssembler::open_scan(int first_past_cut_cdeg, TimeNs t) noexcept {
   scan_->clear();
   scan_packet_mark_ = 0;
   scan_->sequence = next_sequence_++;
+  scan_offset_ns_ = host_offset_ns_;
   scan_->start_ns = t;
   scan_->end_ns = t;
   scan_->model = spec_->model;
@@ -327,6 +347,9 @@ void ScanAssembler::open_scan(int first_past_cut_cdeg, TimeNs t) noexcept {
 }
 
 void ScanAssembler::close_scan() noexcept {
+  // Onto the host base (0 with the packet times used as is); the point offsets are relative.
+  scan_->start_ns += scan_offset_ns_;
+  scan_->end_ns += scan_offset_ns_;
   if (scan_->partial) ++stats_.partial_scans;
   stats_.overflow_points += scan_->counters.overflow_points;
   if (scan_from_sink_) {

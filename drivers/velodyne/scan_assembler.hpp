@@ -8,6 +8,7 @@
 #include "core/common/lidar_model.hpp"
 #include "core/common/lidar_scan.hpp"
 #include "core/common/time.hpp"
+#include "drivers/clock/clock_mapper.hpp"
 #include "drivers/velodyne/packet_decoder.hpp"
 #include "drivers/velodyne/velodyne_model.hpp"
 #include "drivers/velodyne/velodyne_packet.hpp"
@@ -42,7 +43,15 @@ struct ScanAssemblerConfig {
   std::size_t scan_capacity = 0;              // points; 0 = the model's worst case at 300 rpm
   // A revolution that has not closed after this long is closed anyway (the head stopped).
   core::TimeNs max_scan_duration_ns = core::kNsPerSec;
+  // Set: the sensor's clock runs free (no PPS), and published scans are moved onto the host
+  // base through this mapper, fed with each packet's last firing and its receive time
+  // (docs/clock_mapping.md). Unset: the packet times are used as they are (a PPS-locked sensor,
+  // or kReceive).
+  std::optional<ClockMapperConfig> host_clock;
 };
+
+// The mapper's settings for a free-running Velodyne: its packet times in nanoseconds.
+ClockMapperConfig free_running_lidar_clock() noexcept;
 
 struct ScanAssemblerStats {
   std::uint64_t data_packets = 0;       // packets decoded into points
@@ -69,6 +78,7 @@ struct ScanAssemblerStats {
   std::uint64_t stalled_scans = 0;      // closed by max_scan_duration_ns
   std::uint64_t invalid_returns = 0;
   std::uint64_t overflow_points = 0;
+  ClockMapperStats host_clock;  // with a free-running clock: delayed packets, restarts
 };
 
 // Joins a top-of-hour timestamp with the hour of `reference`, choosing the hour that puts the
@@ -101,10 +111,15 @@ class ScanAssembler {
   // (its later points only move it on), else the last accepted packet's first firing; nullopt
   // before the first packet. Not the last packet's time alone: a scan's last packets may hold
   // no returns at all (smoke, sky), and its end is then its last point's, packets earlier.
+  // On the host base, as the scans are published: the open scan is moved by the offset it
+  // opened with, so its bound holds however the mapping moves meanwhile.
   std::optional<core::TimeNs> unpublished_end_bound() const noexcept {
-    if (scan_ != nullptr) return scan_->end_ns;
-    return last_packet_time_;
+    if (scan_ != nullptr) return scan_->end_ns + scan_offset_ns_;
+    if (last_packet_time_) return *last_packet_time_ + host_offset_ns_;
+    return std::nullopt;
   }
+  // Host minus sensor time, as the last packet mapped it; 0 with the packet times used as is.
+  core::TimeNs host_offset_ns() const noexcept { return host_offset_ns_; }
   // The points-per-scan capacity in use.
   std::size_t scan_capacity() const noexcept { return scratch_.capacity(); }
 
@@ -129,8 +144,15 @@ class ScanAssembler {
   void open_scan(int first_past_cut_cdeg, core::TimeNs t) noexcept;
   void close_scan() noexcept;
 
+  // Maps the accepted packet at t (its first firing) with a free-running clock.
+  void map_to_host(core::TimeNs t, core::TimeNs receive_time) noexcept;
+
   ScanAssemblerConfig config_;
   ScanSink& sink_;
+  std::optional<ClockMapper> host_clock_;
+  core::TimeNs host_offset_ns_ = 0;
+  // The open scan's: one offset per revolution (a clock's drift moves it by microseconds in one).
+  core::TimeNs scan_offset_ns_ = 0;
   int cut_cdeg_;
   core::LidarScan scratch_;        // receives a scan the sink had no room for
   core::LidarScan* scan_ = nullptr;  // the revolution being filled, if any

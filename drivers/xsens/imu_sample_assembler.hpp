@@ -38,7 +38,7 @@
 #include "core/common/imu_sample.hpp"
 #include "core/common/time.hpp"
 #include "drivers/can/can_frame.hpp"
-#include "drivers/xsens/clock_mapper.hpp"
+#include "drivers/clock/clock_mapper.hpp"
 #include "drivers/xsens/frame_result.hpp"
 #include "drivers/xsens/mti_can_fields.hpp"
 

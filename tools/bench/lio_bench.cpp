@@ -149,7 +149,9 @@ LioFigures evaluate_lio(const sim::Scenario& s, const std::string& dir,
   ScanLog log(scans_csv);
   LioFigures f = replay_lio(
       setup, dir + "/lidar.pcap", dir + "/can.log", config,
-      [&](core::TimeNs t) { return s.lidar.sim.clock.to_true(t); }, allocations, estimate, log);
+      // The scans are on the host base (a free-running clock mapped), which in a simulated run
+      // is the true time base.
+      [](core::TimeNs t) { return t; }, allocations, estimate, log);
   f.scenario = s.name;
   f.seed = s.seed;
   write_estimate(tum_out, estimate);

@@ -214,7 +214,9 @@ SelectorFigures evaluate_selector(const sim::Scenario& s, const std::string& dir
     }
     if (radar == nullptr || scan->partial) continue;
 
-    const core::TimeNs true_mid = s.lidar.sim.clock.to_true(scan->start_ns / 2 + scan->end_ns / 2);
+    // The scans are on the host base (the LiDAR's free-running clock mapped onto it), which in a
+    // simulated run is the true time base, to the mapping's error (the network's least delay).
+    const core::TimeNs true_mid = scan->start_ns / 2 + scan->end_ns / 2;
     const std::optional<std::size_t> label = label_at(scan_labels, label_row, true_mid);
     if (!label || scan_labels.integer(*label, "partial") != 0 ||
         scan_labels.integer(*label, "deleted_rays") != 0) {
@@ -261,12 +263,12 @@ SelectorFigures evaluate_selector(const sim::Scenario& s, const std::string& dir
     const auto points = scan->points();
     removed.assign(points.size(), 0);
     for (const std::uint32_t i : out.removed()) removed[i] = 1;
-    const core::TimeNs t0 = s.lidar.sim.clock.to_true(scan->start_ns);
-    const core::TimeNs t1 = s.lidar.sim.clock.to_true(scan->end_ns);
+    const core::TimeNs t0 = scan->start_ns;
+    const core::TimeNs t1 = scan->end_ns;
     const ScanPoses poses(s, t0, t1);
     const DynamicTruth truth(s.objects, t0, t1);
     for (std::size_t i = 0; i < points.size(); ++i) {
-      const core::TimeNs t = s.lidar.sim.clock.to_true(scan->point_time(i));
+      const core::TimeNs t = scan->point_time(i);
       const Eigen::Vector3d p(points[i].x, points[i].y, points[i].z);
       if (truth.dynamic(poses.to_world(p, t).cast<float>(), t)) {
         ++f.dynamic_points_all;

@@ -16,6 +16,8 @@ SensorSetup sensor_setup_of(const sim::Scenario& s) {
   SensorSetup out;
   daemon::DriverSettings& d = out.replay.drivers;
   d.lidar.model = core::LidarModel::kVlp16;
+  // As lrodom-sim writes it into lrodomd.yaml (`clock: free` unless the sensor has GPS).
+  if (!s.lidar.gps) d.lidar.host_clock = drivers::velodyne::free_running_lidar_clock();
   d.lidar_data_port = s.lidar.data_destination.port;
   d.can_interface = s.can_interface;
   d.radar.base_id = s.radar.config.base_id;

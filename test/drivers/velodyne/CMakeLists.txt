@@ -2,6 +2,7 @@ add_executable(test_drivers_velodyne
   test_velodyne_packet.cpp
   test_packet_decoder.cpp
   test_scan_assembler.cpp
+  test_lidar_host_clock.cpp
   test_velodyne_real_capture.cpp)
 target_link_libraries(test_drivers_velodyne PRIVATE lrodom_drivers_velodyne lrodom_drivers_capture
                                                     GTest::gtest_main)

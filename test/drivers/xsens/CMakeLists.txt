@@ -1,6 +1,5 @@
 add_executable(test_drivers_xsens
   test_mti_can_fields.cpp
-  test_clock_mapper.cpp
   test_imu_sample_assembler.cpp)
 target_link_libraries(test_drivers_xsens PRIVATE lrodom_drivers_xsens GTest::gtest_main)
 lrodom_target_warnings(test_drivers_xsens)

@@ -35,6 +35,8 @@ void write_sensor_config(const Scenario& scenario, const std::string& path) {
   out.print("    position_port: %u\n", lidar.position_destination.port);
   out.print("    rpm: %.1f\n", lidar.sim.rpm);
   out.print("    cut_azimuth_deg: 0\n");
+  // A sensor fed PPS and GPRMC keeps UTC; otherwise its clock runs free and is mapped.
+  out.print("    clock: %s\n", lidar.gps ? "pps" : "free");
   print_extrinsic(out, lidar.body_from_lidar);
 
   out.print("  can:\n");

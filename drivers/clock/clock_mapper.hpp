@@ -21,7 +21,7 @@
 
 #include "core/common/time.hpp"
 
-namespace lrodom::drivers::xsens {
+namespace lrodom::drivers {
 
 struct ClockMapperConfig {
   core::TimeNs tick_ns = 1'000;  // length of one counter tick on the sensor's clock
@@ -129,4 +129,4 @@ class ClockMapper {
   ClockMapperStats stats_;
 };
 
-}  // namespace lrodom::drivers::xsens
+}  // namespace lrodom::drivers

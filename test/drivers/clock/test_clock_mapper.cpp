@@ -22,7 +22,7 @@
 #include <string>
 #include <tuple>
 
-#include "drivers/xsens/clock_mapper.hpp"
+#include "drivers/clock/clock_mapper.hpp"
 #include "drivers/xsens/mti_can_fields.hpp"
 #include "test/drivers/xsens/mti_test_stream.hpp"
 
@@ -39,8 +39,8 @@ using lrodom::test::SyntheticMtiClock;
 constexpr TimeNs kBoundNs = 25 * kNsPerUs;
 constexpr std::int64_t kPerSecond = 400;
 
-xs::ClockMapperConfig mti_config() {
-  return xs::ClockMapperConfig{.tick_ns = xs::kSampleTimeTickNs};
+lrodom::drivers::ClockMapperConfig mti_config() {
+  return lrodom::drivers::ClockMapperConfig{.tick_ns = xs::kSampleTimeTickNs};
 }
 
 // Feeds the sample time frames of a SyntheticMtiClock to a mapper, arrivals kept in order (a
@@ -48,11 +48,11 @@ xs::ClockMapperConfig mti_config() {
 class MapperRun {
  public:
   explicit MapperRun(const SyntheticMtiClock& clock,
-                     const xs::ClockMapperConfig& config = mti_config())
+                     const lrodom::drivers::ClockMapperConfig& config = mti_config())
       : clock_(clock), delays_(clock), mapper_(config) {}
 
   struct Step {
-    xs::ClockMapping mapping;
+    lrodom::drivers::ClockMapping mapping;
     TimeNs error_ns;  // mapped minus truth
     TimeNs receive_ns;
     bool outlier;
@@ -64,7 +64,7 @@ class MapperRun {
     const TimeNs due = clock_.earliest_arrival(k) + delays_.next(outlier) + extra_ns;
     last_receive_ = started_ ? std::max(due, last_receive_ + 6 * 130 * kNsPerUs) : due;
     started_ = true;
-    const xs::ClockMapping m = mapper_.observe(clock_.ticks(k), last_receive_);
+    const lrodom::drivers::ClockMapping m = mapper_.observe(clock_.ticks(k), last_receive_);
     return {m, m.host_ns - clock_.earliest_arrival(k), last_receive_, outlier};
   }
 
@@ -92,27 +92,27 @@ class MapperRun {
     return s;
   }
 
-  const xs::ClockMapper& mapper() const { return mapper_; }
+  const lrodom::drivers::ClockMapper& mapper() const { return mapper_; }
   SyntheticMtiClock& clock() { return clock_; }
 
  private:
   SyntheticMtiClock clock_;
   DelayModel delays_;
-  xs::ClockMapper mapper_;
+  lrodom::drivers::ClockMapper mapper_;
   TimeNs last_receive_ = 0;
   bool started_ = false;
 };
 
 TEST(ClockMapper, FirstObservationMapsToItsReceiveTime) {
-  xs::ClockMapper m(mti_config());
-  const xs::ClockMapping r = m.observe(5000, 42 * kNsPerSec);
+  lrodom::drivers::ClockMapper m(mti_config());
+  const lrodom::drivers::ClockMapping r = m.observe(5000, 42 * kNsPerSec);
   EXPECT_EQ(r.host_ns, 42 * kNsPerSec);
-  EXPECT_EQ(r.status, xs::ClockStatus::kStarted);
+  EXPECT_EQ(r.status, lrodom::drivers::ClockStatus::kStarted);
   EXPECT_FALSE(m.fitted());
   // No delay yet: the next frame maps exactly onto the sensor's own elapsed time.
-  const xs::ClockMapping n = m.observe(5025, 42 * kNsPerSec + 2'600'000);
+  const lrodom::drivers::ClockMapping n = m.observe(5025, 42 * kNsPerSec + 2'600'000);
   EXPECT_EQ(n.host_ns, 42 * kNsPerSec + 2'500'000);
-  EXPECT_EQ(n.status, xs::ClockStatus::kTracking);
+  EXPECT_EQ(n.status, lrodom::drivers::ClockStatus::kTracking);
 }
 
 // Drift in ppm, and the seed of the delays.
@@ -188,16 +188,16 @@ TEST(ClockMapper, NarrowCounterWrapsEveryFewMilliseconds) {
   SyntheticMtiClock clock;
   clock.tick_ns = 1'000;
   clock.period_ticks = 2'500;
-  xs::ClockMapperConfig config;
+  lrodom::drivers::ClockMapperConfig config;
   config.tick_ns = 1'000;
   config.counter_bits = 16;
-  xs::ClockMapper mapper(config);
+  lrodom::drivers::ClockMapper mapper(config);
   DelayModel delays(clock);
   TimeNs worst = 0;
   for (std::int64_t k = 0; k < 60 * kPerSecond; ++k) {
     bool outlier = false;
     const TimeNs truth = clock.earliest_arrival(k);
-    const xs::ClockMapping m =
+    const lrodom::drivers::ClockMapping m =
         mapper.observe(clock.ticks(k) & 0xFFFF, truth + delays.next(outlier));
     if (mapper.fitted()) worst = std::max(worst, std::abs(m.host_ns - truth));
   }
@@ -222,7 +222,7 @@ TEST(ClockMapper, SensorRestartStartsOver) {
   c.host_start = now;
   c.tick_start = 7;
   const MapperRun::Step first = run.step(0);
-  EXPECT_EQ(first.mapping.status, xs::ClockStatus::kRestarted);
+  EXPECT_EQ(first.mapping.status, lrodom::drivers::ClockStatus::kRestarted);
   EXPECT_EQ(first.mapping.host_ns, first.receive_ns);
   EXPECT_EQ(run.mapper().stats().jumps_backward, 1u);
   EXPECT_FALSE(run.mapper().fitted());
@@ -233,10 +233,10 @@ TEST(ClockMapper, SensorRestartStartsOver) {
 TEST(ClockMapper, CounterStepForwardRestartsAtOnce) {
   // The counter leaps 1000 s ahead while the host moves 2.5 ms: a frame cannot come 1000 s
   // before it was sent.
-  xs::ClockMapper m(mti_config());
+  lrodom::drivers::ClockMapper m(mti_config());
   m.observe(1'000, kNsPerSec);
-  const xs::ClockMapping r = m.observe(1'000 + 10'000'000, kNsPerSec + 2'500'000);
-  EXPECT_EQ(r.status, xs::ClockStatus::kRestarted);
+  const lrodom::drivers::ClockMapping r = m.observe(1'000 + 10'000'000, kNsPerSec + 2'500'000);
+  EXPECT_EQ(r.status, lrodom::drivers::ClockStatus::kRestarted);
   EXPECT_EQ(r.host_ns, kNsPerSec + 2'500'000);
   EXPECT_EQ(m.stats().jumps_early, 1u);
 }
@@ -250,9 +250,9 @@ TEST(ClockMapper, HostClockStepForwardRestartsAfterConfirmation) {
   std::int64_t k = 20 * kPerSecond;
   for (; k < 22 * kPerSecond; ++k) {
     const MapperRun::Step r = run.step(k, step);
-    if (r.mapping.status == xs::ClockStatus::kRestarted) break;
+    if (r.mapping.status == lrodom::drivers::ClockStatus::kRestarted) break;
     EXPECT_LT(std::abs(r.error_ns), kBoundNs);
-    EXPECT_EQ(r.mapping.status, xs::ClockStatus::kDelayed);
+    EXPECT_EQ(r.mapping.status, lrodom::drivers::ClockStatus::kDelayed);
   }
   EXPECT_EQ(run.mapper().stats().jumps_late, 1u);
   // Restarted one second of frames after the step.
@@ -264,20 +264,20 @@ TEST(ClockMapper, HostClockStepForwardRestartsAfterConfirmation) {
 
 TEST(ClockMapper, RejectsBadConfiguration) {
   auto with = [](auto edit) {
-    xs::ClockMapperConfig c = mti_config();
+    lrodom::drivers::ClockMapperConfig c = mti_config();
     edit(c);
     return c;
   };
-  EXPECT_NO_THROW(xs::ClockMapper(with([](auto&) {})));
-  EXPECT_THROW(xs::ClockMapper(with([](auto& c) { c.tick_ns = 0; })), std::invalid_argument);
-  EXPECT_THROW(xs::ClockMapper(with([](auto& c) { c.counter_bits = 65; })), std::invalid_argument);
-  EXPECT_THROW(xs::ClockMapper(with([](auto& c) { c.bucket_count = 2; })), std::invalid_argument);
-  EXPECT_THROW(xs::ClockMapper(with([](auto& c) { c.bucket_count = 65; })), std::invalid_argument);
-  EXPECT_THROW(xs::ClockMapper(with([](auto& c) { c.bucket_ns = -1; })), std::invalid_argument);
-  EXPECT_THROW(xs::ClockMapper(with([](auto& c) { c.jump_threshold_ns = c.delayed_threshold_ns; })),
+  EXPECT_NO_THROW(lrodom::drivers::ClockMapper(with([](auto&) {})));
+  EXPECT_THROW(lrodom::drivers::ClockMapper(with([](auto& c) { c.tick_ns = 0; })), std::invalid_argument);
+  EXPECT_THROW(lrodom::drivers::ClockMapper(with([](auto& c) { c.counter_bits = 65; })), std::invalid_argument);
+  EXPECT_THROW(lrodom::drivers::ClockMapper(with([](auto& c) { c.bucket_count = 2; })), std::invalid_argument);
+  EXPECT_THROW(lrodom::drivers::ClockMapper(with([](auto& c) { c.bucket_count = 65; })), std::invalid_argument);
+  EXPECT_THROW(lrodom::drivers::ClockMapper(with([](auto& c) { c.bucket_ns = -1; })), std::invalid_argument);
+  EXPECT_THROW(lrodom::drivers::ClockMapper(with([](auto& c) { c.jump_threshold_ns = c.delayed_threshold_ns; })),
                std::invalid_argument);
   try {
-    xs::ClockMapper(with([](auto& c) { c.counter_bits = 4; }));
+    lrodom::drivers::ClockMapper(with([](auto& c) { c.counter_bits = 4; }));
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "clock.counter_bits: 4 is not allowed (8..64)");

@@ -1,10 +1,10 @@
-#include "drivers/xsens/clock_mapper.hpp"
+#include "drivers/clock/clock_mapper.hpp"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace lrodom::drivers::xsens {
+namespace lrodom::drivers {
 namespace {
 
 // Least squares, then again without the minima above the line by more than the tolerance,
@@ -200,4 +200,4 @@ void ClockMapper::fit() noexcept {
   }
 }
 
-}  // namespace lrodom::drivers::xsens
+}  // namespace lrodom::drivers
