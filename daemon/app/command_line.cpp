@@ -8,12 +8,16 @@ namespace lrodom::daemon {
 const char* const kUsage =
     "usage: lrodomd --config FILE [--replay-pcap P --replay-candump L [--rate max|R]]\n"
     "               [--tum-out F] [--log-level trace|debug|info|warn|error]\n"
+    "               [--can-from-candump L]\n"
     "       lrodomd --check-config FILE\n"
     "\n"
     "Live, the LiDAR comes from UDP and the radar and the IMU from SocketCAN as FILE's sensors:\n"
     "section says. With --replay-pcap and --replay-candump the captures go through the same\n"
     "threads: --rate max (the default) as fast as the core goes, nothing dropped; --rate R at R\n"
     "times the recorded pace (1.0: as live). --tum-out writes every pose as a TUM line, flushed.\n"
+    "--can-from-candump L (live only): the CAN bus played from a candump log at its recorded pace,\n"
+    "each frame stamped on arrival as SocketCAN would, for hosts without SocketCAN and for tests;\n"
+    "the LiDAR stays live.\n"
     "SIGINT and SIGTERM stop it cleanly. Exit codes: 0 done, 64 bad usage, 66 a capture cannot be\n"
     "read, 69 a socket cannot be opened, 73 an output cannot be created, 78 a bad configuration.\n";
 
@@ -56,6 +60,8 @@ CommandLine parse_command_line(const std::vector<std::string>& args) {
       candump = value();
     } else if (a == "--rate") {
       rate = parse_rate(value());
+    } else if (a == "--can-from-candump") {
+      c.can_from_candump = value();
     } else if (a == "--tum-out") {
       c.tum_out = value();
     } else if (a == "--log-level") {
@@ -74,6 +80,9 @@ CommandLine parse_command_line(const std::vector<std::string>& args) {
   }
   if (!pcap.empty()) c.replay = ReplayInputs{pcap, candump, rate.value_or(0.0)};
   if (rate && !c.replay) throw std::invalid_argument("--rate applies to a replay only");
+  if (!c.can_from_candump.empty() && c.replay) {
+    throw std::invalid_argument("--can-from-candump is for a live run (a replay has its log)");
+  }
   return c;
 }
 

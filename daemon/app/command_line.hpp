@@ -15,6 +15,7 @@ struct CommandLine {
   bool check_only = false;              // --check-config FILE: validate, say "ok", exit
   std::optional<ReplayInputs> replay;   // --replay-pcap and --replay-candump, with --rate
   std::string tum_out;                  // --tum-out F
+  std::string can_from_candump;         // live: --can-from-candump L, the bus played from a log
   std::optional<LogLevel> log_level;    // --log-level, over the config's
   bool help = false;
 };

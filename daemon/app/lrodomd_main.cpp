@@ -8,6 +8,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -23,6 +24,8 @@
 #include "daemon/config/lrodomd_config.hpp"
 #include "daemon/runtime/runtime.hpp"
 #include "daemon/runtime/thread_setup.hpp"
+#include "drivers/capture/candump_reader.hpp"
+#include "drivers/io/can_frame_source.hpp"
 
 namespace lrodom::daemon {
 namespace {
@@ -71,9 +74,20 @@ int run(const CommandLine& cl) {
   sigaddset(&signals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
+  RuntimeHooks hooks;
+  if (!cl.can_from_candump.empty()) {
+    hooks.live_can_source = [&]() -> std::unique_ptr<drivers::io::CanFrameSource> {
+      const DriverSettings d = driver_settings_of(config.sensors);
+      const std::array<drivers::capture::CandumpBus, 1> buses = {{{d.can_interface, 0}}};
+      std::string error;
+      auto reader = drivers::capture::CandumpReader::open(cl.can_from_candump, buses, error);
+      if (!reader) throw InputError(error);
+      return std::make_unique<drivers::io::CandumpFrameSource>(std::move(reader), 1.0, true);
+    };
+  }
   std::unique_ptr<Runtime> runtime;
   try {
-    runtime = std::make_unique<Runtime>(config, cl.replay, cl.tum_out);
+    runtime = std::make_unique<Runtime>(config, cl.replay, cl.tum_out, hooks);
   } catch (const ConfigError& e) {
     spdlog::error("{}: {}", cl.config_path, e.what());
     return EX_CONFIG;
@@ -92,9 +106,11 @@ int run(const CommandLine& cl) {
   }
   const auto started = std::chrono::steady_clock::now();
   for (const std::string& w : runtime->start()) spdlog::warn("{}", w);
-  spdlog::info("running: {}", cl.replay ? "replay of " + cl.replay->pcap + " and " +
-                                              cl.replay->candump
-                                        : std::string("live"));
+  spdlog::info("running: {}",
+               cl.replay ? "replay of " + cl.replay->pcap + " and " + cl.replay->candump
+               : cl.can_from_candump.empty()
+                   ? std::string("live")
+                   : "live, the CAN bus from " + cl.can_from_candump);
 
   CounterLog counters;
   auto next_counters = started;

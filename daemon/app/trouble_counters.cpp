@@ -17,6 +17,8 @@ void for_each_trouble_counter(const RuntimeSummary& s,
   f("lidar: sensor clock jumps", a.time_jumps);
   f("lidar: packets lost in gaps", a.missing_packets);
   f("lidar: scans dropped (ring full)", a.scans_dropped);
+  f("lidar: clock mapping restarts", a.host_clock.restarts());
+  f("lidar: packets delayed over 1 ms", a.host_clock.delayed);
   f("lidar: scans behind the stream's time", s.lidar.scans_late);
   f("lidar: malformed position packets", s.lidar.position_malformed);
   f("lidar: datagrams truncated", s.lidar.source.data_socket.truncated);

@@ -30,6 +30,9 @@ drivers::io::LidarDriverConfig lidar_config(const LrodomdConfig& c, const Driver
   return l;
 }
 
+// Live: a LiDAR silent this long hands on its open revolution and stops holding the core.
+constexpr core::TimeNs kLidarSilenceNs = 200'000'000;
+
 std::unique_ptr<drivers::io::LidarDatagramSource> pcap_source(const ReplayInputs& r,
                                                               const DriverSettings& d) {
   const std::array<std::uint16_t, 2> ports = {d.lidar_data_port, d.lidar_position_port};
@@ -99,11 +102,17 @@ Runtime::Runtime(const LrodomdConfig& config, const std::optional<ReplayInputs>&
   can.buses = {bus};
   can.wait_when_full = full_speed;
   can.watermark_lookahead_ns = drivers_.can_lookahead_ns;
+  can.watermarks_follow_clock = !replay;
+  std::unique_ptr<drivers::io::CanFrameSource> can_source =
+      replay                  ? candump_source(*replay, drivers_)
+      : hooks.live_can_source ? hooks.live_can_source()
+                              : socketcan_source(drivers_);
   can_ = std::make_unique<drivers::io::CanDriverThread>(
-      can, replay ? candump_source(*replay, drivers_) : socketcan_source(drivers_), radar_ring_,
-      imu_ring_, drivers::io::CanWatermarks{&radar_watermark_, &imu_watermark_});
+      can, std::move(can_source), radar_ring_, imu_ring_,
+      drivers::io::CanWatermarks{&radar_watermark_, &imu_watermark_});
 
-  const drivers::io::LidarDriverConfig lidar = lidar_config(config, drivers_, full_speed);
+  drivers::io::LidarDriverConfig lidar = lidar_config(config, drivers_, full_speed);
+  if (!replay) lidar.silence_ns = kLidarSilenceNs;
   std::string error;
   lidar_ = replay ? drivers::io::LidarDriverThread::create(lidar, pcap_source(*replay, drivers_),
                                                            lidar_ring_, error, &lidar_watermark_)

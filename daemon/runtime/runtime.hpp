@@ -22,6 +22,7 @@
 #include "daemon/runtime/core_thread.hpp"
 #include "daemon/runtime/publisher_thread.hpp"
 #include "drivers/io/can_driver_thread.hpp"
+#include "drivers/io/can_frame_source.hpp"
 #include "drivers/io/lidar_driver_thread.hpp"
 
 namespace lrodom::daemon {
@@ -43,9 +44,12 @@ struct ReplayInputs {
   double rate = 0.0;  // 0: as fast as the core goes; R: R times the recorded pace
 };
 
-// For tests: the core thread's allocation count (counting_operator_new.hpp's per-thread one).
+// For tests: the core thread's allocation count (counting_operator_new.hpp's per-thread one),
+// and, live, a CAN source in place of SocketCAN (a log played as a live bus where the kernel
+// has no CAN).
 struct RuntimeHooks {
   std::function<std::uint64_t()> core_allocation_counter;
+  std::function<std::unique_ptr<drivers::io::CanFrameSource>()> live_can_source;
 };
 
 struct RuntimeSummary {

@@ -3,6 +3,7 @@
 #include <pthread.h>
 
 #include <chrono>
+#include <ctime>
 #include <stdexcept>
 
 namespace lrodom::drivers::io {
@@ -55,6 +56,11 @@ void CanDriverThread::run() noexcept {
     ++local_stats_.loop_iterations;
     const CanSourceRead r = source_->read(*batch_, config_.poll_timeout_ms);
     for (int i = 0; i < r.count; ++i) handle((*batch_)[static_cast<std::size_t>(i)]);
+    if (r.count == 0 && config_.watermarks_follow_clock) {
+      timespec now{};
+      clock_gettime(CLOCK_REALTIME, &now);
+      advance_watermarks(core::from_timespec(now));
+    }
     if (r.status == CanSourceStatus::kEnd) {
       local_stats_.finished = true;
       if (watermarks_.radar != nullptr) watermarks_.radar->finish();
@@ -91,7 +97,11 @@ void CanDriverThread::handle(const can::CanFrame& frame) noexcept {
     case DispatchOutcome::kNothing:
       break;
   }
-  const core::TimeNs complete = frame.time_ns - config_.watermark_lookahead_ns;
+  advance_watermarks(frame.time_ns);
+}
+
+void CanDriverThread::advance_watermarks(core::TimeNs bus_time) noexcept {
+  const core::TimeNs complete = bus_time - config_.watermark_lookahead_ns;
   if (watermarks_.radar != nullptr) watermarks_.radar->advance(complete);
   if (watermarks_.imu != nullptr) watermarks_.imu->advance(complete);
 }

@@ -37,6 +37,10 @@ struct CanDriverConfig {
   std::string thread_name = "lrodom-can";    // at most 15 characters (Linux limit)
   // A radar cycle's list is on the bus for tens of milliseconds after its measurement.
   core::TimeNs watermark_lookahead_ns = 60'000'000;
+  // Live: while the bus is quiet the watermarks follow the host clock (frames are stamped on
+  // arrival), so a silent radar or IMU holds nobody back. Off in a replay, whose times are the
+  // log's.
+  bool watermarks_follow_clock = false;
 };
 
 // The streams' watermarks the thread keeps, if any.
@@ -93,6 +97,8 @@ class CanDriverThread {
  private:
   void run() noexcept;
   void handle(const can::CanFrame& frame) noexcept;
+  // The log or the bus has been read up to bus_time: what is complete by then.
+  void advance_watermarks(core::TimeNs bus_time) noexcept;
   enum class Push : std::uint8_t { kPushed, kDropped, kLate, kStopped };
   template <typename Ring, typename Item>
   Push push(Ring& ring, const Item& item, core::StreamWatermark* watermark) noexcept;

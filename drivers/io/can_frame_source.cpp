@@ -1,5 +1,6 @@
 #include "drivers/io/can_frame_source.hpp"
 
+#include <ctime>
 #include <stdexcept>
 #include <thread>
 
@@ -22,8 +23,9 @@ void SocketCanFrameSource::copy_counters(CanSourceCounters& out) const noexcept 
 }
 
 CandumpFrameSource::CandumpFrameSource(std::unique_ptr<capture::CandumpReader> reader,
-                                       double speed)
-    : reader_(std::move(reader)), pacer_(speed, "replay.speed") {
+                                       double speed, bool stamp_on_delivery)
+    : reader_(std::move(reader)), pacer_(speed, "replay.speed"),
+      stamp_on_delivery_(stamp_on_delivery) {
   if (!reader_) throw std::invalid_argument("replay: no candump reader");
 }
 
@@ -46,7 +48,13 @@ CanSourceRead CandumpFrameSource::read(std::span<can::CanFrame> out, int timeout
       if (count > 0) break;
       if (!pacer_.wait_until_due(held_->time_ns, timeout_ms)) return {CanSourceStatus::kIdle, 0};
     }
-    out[static_cast<std::size_t>(count++)] = *held_;
+    out[static_cast<std::size_t>(count)] = *held_;
+    if (stamp_on_delivery_) {
+      timespec now{};
+      clock_gettime(CLOCK_REALTIME, &now);
+      out[static_cast<std::size_t>(count)].time_ns = core::from_timespec(now);
+    }
+    ++count;
     held_.reset();
   }
   if (count == 0 && ended_) return {CanSourceStatus::kEnd, 0};

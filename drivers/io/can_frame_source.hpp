@@ -59,13 +59,17 @@ class SocketCanFrameSource final : public CanFrameSource {
 class CandumpFrameSource final : public CanFrameSource {
  public:
   // Throws std::invalid_argument without a reader or for a speed not 0 or in [0.01, 1000].
-  CandumpFrameSource(std::unique_ptr<capture::CandumpReader> reader, double speed);
+  // stamp_on_delivery: each frame gets the host time it is handed over, as a live SocketCAN
+  // bus stamps it (a log played as a live bus, for tests); otherwise it keeps the log's time.
+  CandumpFrameSource(std::unique_ptr<capture::CandumpReader> reader, double speed,
+                     bool stamp_on_delivery = false);
   CanSourceRead read(std::span<can::CanFrame> out, int timeout_ms) noexcept override;
   void copy_counters(CanSourceCounters& out) const noexcept override;
 
  private:
   std::unique_ptr<capture::CandumpReader> reader_;
   ReplayPacer pacer_;
+  bool stamp_on_delivery_;
   std::optional<can::CanFrame> held_;  // read but not yet due
   bool ended_ = false;
   bool failed_ = false;

@@ -3,6 +3,7 @@
 #include <pthread.h>
 
 #include <chrono>
+#include <ctime>
 #include <string>
 #include <thread>
 
@@ -13,6 +14,12 @@ namespace {
 
 // A replay waiting for room in the ring checks this often (a scan takes milliseconds to use).
 constexpr std::chrono::microseconds kFullRingPoll{200};
+
+core::TimeNs realtime_now_ns() noexcept {
+  timespec t{};
+  clock_gettime(CLOCK_REALTIME, &t);
+  return core::from_timespec(t);
+}
 
 }  // namespace
 
@@ -113,9 +120,11 @@ void LidarDriverThread::RingSink::publish_scan() noexcept {
 }
 
 void LidarDriverThread::run() noexcept {
+  last_data_ns_ = realtime_now_ns();
   while (!stop_requested_.load(std::memory_order_relaxed)) {
     ++local_stats_.loop_iterations;
     const LidarSourceRead r = source_->read(*batch_, ports_, config_.poll_timeout_ms);
+    bool data = false;
     for (int i = 0; i < r.count; ++i) {
       const ReceivedDatagram& d = (*batch_)[static_cast<std::size_t>(i)];
       if (ports_[static_cast<std::size_t>(i)] == LidarPort::kPosition) {
@@ -124,6 +133,12 @@ void LidarDriverThread::run() noexcept {
       }
       assembler_.add_packet(d.bytes(), d.receive_time_ns);
       advance_watermark();
+      data = true;
+    }
+    if (data) {
+      last_data_ns_ = realtime_now_ns();
+    } else {
+      handle_silence();
     }
     if (r.status == LidarSourceStatus::kEnd) {
       local_stats_.finished = true;
@@ -157,6 +172,20 @@ void LidarDriverThread::advance_watermark() noexcept {
   if (const std::optional<core::TimeNs> t = assembler_.unpublished_end_bound()) {
     watermark_->advance(*t - 1);
   }
+}
+
+void LidarDriverThread::handle_silence() noexcept {
+  if (config_.silence_ns <= 0) return;
+  const core::TimeNs now = realtime_now_ns();
+  if (now - last_data_ns_ < config_.silence_ns) return;
+  if (assembler_.has_open_scan()) {
+    // The head stopped or the sensor went away mid-revolution: hand on what there is.
+    ++local_stats_.silences;
+    assembler_.flush();
+  }
+  // No packet for silence_ns: the next one, and every scan it starts, comes after now minus
+  // the network's delay, far less than silence_ns.
+  if (watermark_ != nullptr) watermark_->advance(now - config_.silence_ns);
 }
 
 void LidarDriverThread::collect_stats() noexcept {

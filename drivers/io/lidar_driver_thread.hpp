@@ -30,6 +30,10 @@ struct LidarDriverConfig {
   std::optional<UdpSourceConfig> position;  // live: port 8308; nullopt: do not listen
   velodyne::ScanAssemblerConfig assembler;
   bool wait_when_full = false;               // replay: back-pressure instead of dropping
+  // Live: after this long without a data packet the revolution in progress is published
+  // (partial) and the watermark follows the host clock, so a silent LiDAR holds nobody back.
+  // 0: never (a replay, whose times are the capture's).
+  core::TimeNs silence_ns = 0;
   int poll_timeout_ms = 100;                 // bounds how long stop() waits for the thread
   std::string thread_name = "lrodom-lidar";  // at most 15 characters (Linux limit)
 };
@@ -44,6 +48,7 @@ struct LidarDriverStats {
   // Scans that ended before the watermark had already passed (the sensor's clock stepped back):
   // not handed on.
   std::uint64_t scans_late = 0;
+  std::uint64_t silences = 0;  // live: times the data stopped for silence_ns
   std::uint64_t loop_iterations = 0;  // advances while the thread is alive (a heartbeat)
   bool finished = false;              // a replay reached the end of its capture
   bool stopped = false;               // the thread has ended; these are its final counts
@@ -96,6 +101,7 @@ class LidarDriverThread {
   void run() noexcept;
   void handle_position(const ReceivedDatagram& d) noexcept;
   void advance_watermark() noexcept;  // after each data packet
+  void handle_silence() noexcept;     // after a read that brought no data packet
   void collect_stats() noexcept;      // the source's and the assembler's counters
 
   LidarDriverConfig config_;
@@ -106,6 +112,7 @@ class LidarDriverThread {
   velodyne::ScanAssembler assembler_;
   std::unique_ptr<std::array<ReceivedDatagram, kMaxBatch>> batch_;
   std::array<LidarPort, kMaxBatch> ports_{};
+  core::TimeNs last_data_ns_ = 0;  // host time of the last data packet (or of the start)
   LidarDriverStats local_stats_;
 
   // Relaxed: a flag with no data attached; the thread sees it within one poll timeout.

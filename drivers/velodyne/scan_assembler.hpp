@@ -118,6 +118,8 @@ class ScanAssembler {
     if (last_packet_time_) return *last_packet_time_ + host_offset_ns_;
     return std::nullopt;
   }
+  // A revolution is being filled (flush() would publish it).
+  bool has_open_scan() const noexcept { return scan_ != nullptr; }
   // Host minus sensor time, as the last packet mapped it; 0 with the packet times used as is.
   core::TimeNs host_offset_ns() const noexcept { return host_offset_ns_; }
   // The points-per-scan capacity in use.

@@ -7,3 +7,9 @@ add_dependencies(test_daemon_app lrodomd)
 lrodom_target_warnings(test_daemon_app)
 gtest_discover_tests(test_daemon_app DISCOVERY_MODE PRE_TEST
                      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES TIMEOUT 600)
+
+# lrodomd live on UDP through a veth pair; needs root, iproute2 and tcpreplay, else skips (77).
+add_test(NAME daemon_app.live_veth
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live_veth_test.sh $<TARGET_FILE:lrodomd>
+                 $<TARGET_FILE:lrodom-sim>)
+set_tests_properties(daemon_app.live_veth PROPERTIES LABELS root SKIP_RETURN_CODE 77 TIMEOUT 240)
