@@ -4,6 +4,7 @@
 // shuts the threads down in order.
 
 #include <signal.h>
+#include <sys/resource.h>
 #include <sysexits.h>
 
 #include <spdlog/spdlog.h>
@@ -33,7 +34,16 @@ namespace {
 constexpr auto kSupervisorPeriod = std::chrono::milliseconds(200);
 constexpr auto kCounterPeriod = std::chrono::seconds(1);
 
-void report(const RuntimeSummary& s, double wall_s) {
+// CPU time (user and system) of the whole process, in seconds.
+double process_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  const auto s = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+  };
+  return s(u.ru_utime) + s(u.ru_stime);
+}
+
+void report(const RuntimeSummary& s, double wall_s, double cpu_s) {
   const CoreStats& c = s.core;
   const double span_s = c.scans > 1 ? 1e-9 * static_cast<double>(c.last_scan_ns - c.first_scan_ns)
                                     : 0.0;
@@ -45,6 +55,8 @@ void report(const RuntimeSummary& s, double wall_s) {
   spdlog::info("core time per scan: median {:.2f} ms, p99 {:.2f} ms, max {:.2f} ms; {} over the "
                "budget",
                c.scan_ms_p50, c.scan_ms_p99, c.scan_ms_max, c.overruns);
+  spdlog::info("CPU: {:.2f} s over {:.1f} s running, {:.1f} % of one core (every thread)", cpu_s,
+               wall_s, wall_s > 0.0 ? 100.0 * cpu_s / wall_s : 0.0);
 }
 
 int run(const CommandLine& cl) {
@@ -105,6 +117,7 @@ int run(const CommandLine& cl) {
     if (const std::string w = lock_memory(); !w.empty()) spdlog::warn("{}", w);
   }
   const auto started = std::chrono::steady_clock::now();
+  const double cpu_at_start = process_cpu_s();
   for (const std::string& w : runtime->start()) spdlog::warn("{}", w);
   spdlog::info("running: {}",
                cl.replay ? "replay of " + cl.replay->pcap + " and " + cl.replay->candump
@@ -136,7 +149,8 @@ int run(const CommandLine& cl) {
   for_each_trouble_counter(summary, [&](std::string_view what, std::uint64_t n) {
     counters.update(what, n, now + std::chrono::hours(1));  // the last word: every change
   });
-  report(summary, std::chrono::duration<double>(now - started).count());
+  report(summary, std::chrono::duration<double>(now - started).count(),
+         process_cpu_s() - cpu_at_start);
   return EX_OK;
 }
 

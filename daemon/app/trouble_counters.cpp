@@ -37,6 +37,11 @@ void for_each_trouble_counter(const RuntimeSummary& s,
     f("can log: lines too long", r->too_long);
   }
   f("can log: could not be read to its end", s.can.source.replay_failed ? 1 : 0);
+  if (const auto& k = s.can.source.socket) {
+    f("can: bus down, attempts to reopen it (with backoff)", k->reopen_attempts);
+    f("can: frames the kernel dropped", k->kernel_dropped);
+    f("can: receive errors", k->errors_out_of_memory + k->errors_bad_socket + k->errors_other);
+  }
   f("can: radar cycles dropped (ring full)", s.can.radar_scans_dropped);
   f("can: IMU samples dropped (ring full)", s.can.imu_samples_dropped);
   f("can: radar cycles behind the stream's time", s.can.radar_scans_late);

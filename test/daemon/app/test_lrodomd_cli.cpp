@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <unistd.h>
 
 #include "test/daemon/app/child_process.hpp"
@@ -189,6 +190,57 @@ TEST(LrodomdCli, ACaptureCutShortIsReplayedToItsEndAndTheLossCounted) {
   EXPECT_TRUE(has(r.output, "2400 IMU samples")) << r.output;
   std::filesystem::remove(cut);
   std::filesystem::remove(tum);
+}
+
+// The simulated run's configuration, its LiDAR on a loopback port of its own (no sensor sends
+// there).
+std::string live_config(const std::string& name) {
+  const std::string path = temp(name + ".yaml");
+  std::string text = read_file(run().file("lrodomd.yaml"));
+  const std::string port = std::to_string(20000 + ::getpid() % 20000);
+  const auto at = text.find("data_port: 2368");
+  text.replace(at, std::string("data_port: 2368").size(), "data_port: " + port);
+  text.replace(text.find("  lidar:\n"), std::string("  lidar:\n").size(),
+               "  lidar:\n    bind_address: 127.0.0.1\n");
+  write_file(path, text);
+  return path;
+}
+
+TEST(LrodomdCli, ASilentLidarHoldsNothingBackAndTheDaemonStaysUp) {
+  const std::string config = live_config("silent");
+  ChildProcess p(LRODOMD_PATH, {"--config", config, "--can-from-candump", run().file("can.log")},
+                 temp("silent-output"));
+  ASSERT_TRUE(p.spawned());
+  std::this_thread::sleep_for(seconds(3));
+  ASSERT_FALSE(p.wait_for(std::chrono::milliseconds(0)).has_value()) << p.output();
+  p.signal(SIGINT);
+  const std::optional<int> code = p.wait_for(seconds(2));
+  ASSERT_TRUE(code.has_value());
+  EXPECT_EQ(*code, 0) << p.output();
+  const std::string out = p.output();
+  EXPECT_TRUE(has(out, "stopping on SIGINT")) << out;
+  EXPECT_TRUE(has(out, "0 scans")) << out;
+  // 3 s of the 200 Hz IMU went through the core although no LiDAR scan ever came.
+  const auto at = out.find(" IMU samples");
+  ASSERT_NE(at, std::string::npos) << out;
+  const std::size_t begin = out.rfind(' ', at - 1) + 1;
+  EXPECT_GT(std::stoi(out.substr(begin, at - begin)), 400) << out;
+  std::filesystem::remove(config);
+}
+
+TEST(LrodomdCli, AMissingCanInterfaceIsRetriedAndReportedWithoutAnExit) {
+  const std::string config = live_config("nocan");
+  ChildProcess p(LRODOMD_PATH, {"--config", config}, temp("nocan-output"));
+  ASSERT_TRUE(p.spawned());
+  std::this_thread::sleep_for(seconds(3));
+  ASSERT_FALSE(p.wait_for(std::chrono::milliseconds(0)).has_value()) << p.output();
+  p.signal(SIGTERM);
+  const std::optional<int> code = p.wait_for(seconds(2));
+  ASSERT_TRUE(code.has_value());
+  EXPECT_EQ(*code, 0) << p.output();
+  // can0 is not there (and on this kernel SocketCAN itself is missing): the bus is down.
+  EXPECT_TRUE(has(p.output(), "can: bus down, attempts to reopen it (with backoff)")) << p.output();
+  std::filesystem::remove(config);
 }
 
 }  // namespace
