@@ -1,13 +1,16 @@
 #include "daemon/runtime/core_thread.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 namespace lrodom::daemon {
 namespace {
 
-// Nothing releasable: wait this long before looking again. Short against a 10 Hz scan, long
-// enough not to spin a core.
-constexpr std::chrono::microseconds kIdleWait{200};
+// Nothing releasable: wait before looking again, 200 us at first and doubling while nothing comes,
+// up to 2 ms. Short against a 10 Hz scan and its 50 ms budget; long enough that an idle core
+// costs next to no CPU (a run at the recorded pace is idle most of the time).
+constexpr std::chrono::microseconds kFirstIdleWait{200};
+constexpr std::chrono::microseconds kLongestIdleWait{2000};
 
 core::TimeNs steady_now_ns() noexcept {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -55,6 +58,7 @@ std::array<core::StreamView, core::kInputStreams> CoreThread::views() noexcept {
 }
 
 void CoreThread::run() noexcept {
+  std::chrono::microseconds idle_wait = kFirstIdleWait;
   while (!stop_requested_.load(std::memory_order_relaxed)) {
     ++local_stats_.loop_iterations;
     const std::array<core::StreamView, core::kInputStreams> v = views();
@@ -68,9 +72,11 @@ void CoreThread::run() noexcept {
         collect_stats();
         published_.publish_now_and_then(local_stats_);
       }
-      std::this_thread::sleep_for(kIdleWait);
+      std::this_thread::sleep_for(idle_wait);
+      idle_wait = std::min(2 * idle_wait, kLongestIdleWait);
       continue;
     }
+    idle_wait = kFirstIdleWait;
     const bool counting = config_.allocation_counter && local_stats_.scans >= kWarmupScans;
     const std::uint64_t before = counting ? config_.allocation_counter() : 0;
     take(*next);
@@ -130,7 +136,7 @@ void CoreThread::take_lidar() noexcept {
 void CoreThread::hand_on(const core::LioOutput& out) noexcept {
   bool pushed = poses_.try_push(out);
   while (!pushed && config_.wait_when_full && !stop_requested_.load(std::memory_order_relaxed)) {
-    std::this_thread::sleep_for(kIdleWait);
+    std::this_thread::sleep_for(kFirstIdleWait);
     pushed = poses_.try_push(out);
   }
   if (pushed) {

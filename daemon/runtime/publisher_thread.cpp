@@ -8,8 +8,9 @@
 namespace lrodom::daemon {
 namespace {
 
-// Poses come at 10 Hz: a millisecond's wait adds nothing a subscriber would notice.
-constexpr std::chrono::milliseconds kIdleWait{1};
+// Poses come at 10 Hz: 2 ms of wait add nothing a subscriber would notice, and an idle publisher
+// costs next to no CPU.
+constexpr std::chrono::milliseconds kIdleWait{2};
 
 }  // namespace
 

@@ -13,6 +13,10 @@ constexpr double kMaxSpeed = 1000.0;
 constexpr double kMaxWaitNs = 1e15;  // 11.6 days: longer pauses in a log are not waited out
 // An item this late restarts the pacing from itself.
 constexpr std::chrono::milliseconds kLateSlack{50};
+// An item due within this is due now: items come in slices of a millisecond rather than one
+// wake-up each (a 1 Mbit/s CAN log brings 5,000 frames a second). Times are the log's, so only the
+// delivery is a millisecond early, never a time stamp.
+constexpr std::chrono::milliseconds kSlice{1};
 
 }  // namespace
 
@@ -41,7 +45,7 @@ std::chrono::nanoseconds ReplayPacer::until_due(core::TimeNs log_time) noexcept 
     anchor_wall_time_ = now;
     return std::chrono::nanoseconds(0);
   }
-  return wait;
+  return wait <= kSlice ? std::chrono::nanoseconds(0) : wait;
 }
 
 bool ReplayPacer::wait_until_due(core::TimeNs log_time, int timeout_ms) noexcept {

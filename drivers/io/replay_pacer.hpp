@@ -17,8 +17,8 @@ class ReplayPacer {
   // setting in the message.
   ReplayPacer(double speed, const char* what);
 
-  // How long until an item recorded at `log_time` is due; zero or less when it is. The first
-  // call anchors the pacing at that item and now.
+  // How long until an item recorded at `log_time` is due; zero when it is (within a millisecond:
+  // items go in slices, not a wake-up each). The first call anchors the pacing there and now.
   std::chrono::nanoseconds until_due(core::TimeNs log_time) noexcept;
 
   // Sleeps until the item is due, at most timeout_ms (negative: as long as it takes). Returns

@@ -192,16 +192,18 @@ TEST(LrodomdCli, ACaptureCutShortIsReplayedToItsEndAndTheLossCounted) {
   std::filesystem::remove(tum);
 }
 
-// The simulated run's configuration, its LiDAR on a loopback port of its own (no sensor sends
-// there).
+// The simulated run's configuration, its LiDAR on loopback ports of its own (no sensor sends
+// there; tests running side by side each have theirs).
 std::string live_config(const std::string& name) {
   const std::string path = temp(name + ".yaml");
   std::string text = read_file(run().file("lrodomd.yaml"));
-  const std::string port = std::to_string(20000 + ::getpid() % 20000);
-  const auto at = text.find("data_port: 2368");
-  text.replace(at, std::string("data_port: 2368").size(), "data_port: " + port);
-  text.replace(text.find("  lidar:\n"), std::string("  lidar:\n").size(),
-               "  lidar:\n    bind_address: 127.0.0.1\n");
+  const int port = 20000 + 2 * (::getpid() % 10000);
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    text.replace(text.find(from), from.size(), to);
+  };
+  replace("data_port: 2368", "data_port: " + std::to_string(port));
+  replace("position_port: 8308", "position_port: " + std::to_string(port + 1));
+  replace("  lidar:\n", "  lidar:\n    bind_address: 127.0.0.1\n");
   write_file(path, text);
   return path;
 }
