@@ -116,6 +116,7 @@ class CoreThread {
 
   // Relaxed: a flag with no data attached.
   std::atomic<bool> stop_requested_{false};
+  // Release and acquire (run(), finished()): it publishes the outputs pushed before it.
   std::atomic<bool> finished_{false};
   drivers::io::PublishedStats<CoreStats> published_;
   std::thread thread_;
