@@ -36,7 +36,7 @@ sensors:
     interface: can0             # one of the `can:` interfaces
     base_id: 0x400              # the target list's header id; targets follow at base_id + 1..
     cycle_rate_hz: 20           # a cycle older than three periods makes the radar silent
-    latency_ms: 0               # measurement to its list on the bus (lrodom-sim writes 5.1)
+    latency_ms: 0               # measurement to its list on the bus (the simulated radar: 5)
     extrinsic:                  # required: the radar's mount (this one: the simulator's)
       translation: [0.9, 0, 0.1]
       rotation_wxyz: [0.991444861, 0, 0.130526192, 0]
@@ -47,7 +47,7 @@ sensors:
     sends_sample_time: true     # the MTi's SampleTimeFine is on the bus (else receive times)
     ids: {error: 0x1, sample_time: 0x5, group_counter: 0x6, status_word: 0x11, quaternion: 0x21,
           rate_of_turn: 0x32, acceleration: 0x34}  # the MTi's CAN ids per message
-    latency_ms: 0               # sample instant to its group on the bus (lrodom-sim writes 2)
+    latency_ms: 0               # sample instant to its group on the bus (the simulated MTi: 0.8)
     extrinsic:                  # the IMU is the body frame: identity only
       translation: [0, 0, 0]
       rotation_wxyz: [1, 0, 0, 0]
