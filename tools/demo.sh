@@ -13,12 +13,13 @@ command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S "$root" -B "$root/build/release" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   "${launcher[@]}" >/dev/null
 cmake --build "$root/build/release" --target lrodom-inspect lrodom-sim lrodom-bench lrodom-eval \
-  -j"$(nproc)"
+  lrodomd -j"$(nproc)"
 
 inspect="$root/build/release/tools/inspect/lrodom-inspect"
 sim="$root/build/release/tools/sim/lrodom-sim"
 bench="$root/build/release/tools/bench/lrodom-bench"
 grade="$root/build/release/tools/eval/lrodom-eval"
+daemon="$root/build/release/daemon/app/lrodomd"
 capture="$root/test/data/hdl32e_real_capture.pcap"
 run() { echo; echo "\$ $*"; "$@"; }
 
@@ -36,3 +37,8 @@ run "$inspect" candump "$out/can.log"
 run "$bench" lio --config "$out/lrodomd.yaml" --pcap "$out/lidar.pcap" --candump "$out/can.log" \
   --groundtruth "$out/groundtruth.tum" --tum-out "$out/odometry.tum"
 run "$grade" --interpolate --align posyaw "$out/groundtruth.tum" "$out/odometry.tum"
+# The same captures through the daemon's own threads and rings: the same poses, byte for byte.
+run "$daemon" --config "$out/lrodomd.yaml" --replay-pcap "$out/lidar.pcap" \
+  --replay-candump "$out/can.log" --tum-out "$out/lrodomd.tum"
+run cmp "$out/odometry.tum" "$out/lrodomd.tum"
+echo "lrodomd's poses are lrodom-bench's, byte for byte"
