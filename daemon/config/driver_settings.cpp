@@ -7,6 +7,8 @@
 
 namespace lrodom::daemon {
 
+core::TimeNs scan_wait_for(double imu_rate_hz) { return std::llround(2e9 / imu_rate_hz); }
+
 DriverSettings driver_settings_of(const SensorsConfig& sensors) {
   if (sensors.imu.interface != sensors.radar.interface) {
     throw ConfigError("sensors.imu.interface: " + sensors.imu.interface +
@@ -27,7 +29,7 @@ DriverSettings driver_settings_of(const SensorsConfig& sensors) {
   out.imu.ids = sensors.imu.ids;
   out.imu.latency_ns = sensors.imu.latency_ns;
   out.imu.sensor_sends_sample_time = sensors.imu.sends_sample_time;
-  out.scan_wait_ns = std::llround(2e9 / sensors.imu.rate_hz);
+  out.scan_wait_ns = scan_wait_for(sensors.imu.rate_hz);
   return out;
 }
 

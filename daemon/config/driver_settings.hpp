@@ -29,6 +29,9 @@ struct DriverSettings {
   core::TimeNs can_lookahead_ns = 60'000'000;
 };
 
+// The merger's wait after a scan's end for the IMU sample past it: two periods of the IMU.
+core::TimeNs scan_wait_for(double imu_rate_hz);
+
 // Throws ConfigError when the sensors cannot be read as configured: today's CAN path reads one
 // bus, so the radar and the IMU must share it.
 DriverSettings driver_settings_of(const SensorsConfig& sensors);

@@ -6,6 +6,8 @@
 #include <ctime>
 #include <stdexcept>
 
+#include "drivers/io/socket_options.hpp"
+
 namespace lrodom::drivers::io {
 
 CanDriverThread::CanDriverThread(const CanDriverConfig& config,
@@ -57,9 +59,7 @@ void CanDriverThread::run() noexcept {
     const CanSourceRead r = source_->read(*batch_, config_.poll_timeout_ms);
     for (int i = 0; i < r.count; ++i) handle((*batch_)[static_cast<std::size_t>(i)]);
     if (r.count == 0 && config_.watermarks_follow_clock) {
-      timespec now{};
-      clock_gettime(CLOCK_REALTIME, &now);
-      advance_watermarks(core::from_timespec(now));
+      advance_watermarks(detail::clock_now(CLOCK_REALTIME));
     }
     if (r.status == CanSourceStatus::kEnd) {
       local_stats_.finished = true;

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "drivers/io/socket_options.hpp"
+
 namespace lrodom::drivers::io {
 
 CanSourceRead SocketCanFrameSource::read(std::span<can::CanFrame> out, int timeout_ms) noexcept {
@@ -50,9 +52,7 @@ CanSourceRead CandumpFrameSource::read(std::span<can::CanFrame> out, int timeout
     }
     out[static_cast<std::size_t>(count)] = *held_;
     if (stamp_on_delivery_) {
-      timespec now{};
-      clock_gettime(CLOCK_REALTIME, &now);
-      out[static_cast<std::size_t>(count)].time_ns = core::from_timespec(now);
+      out[static_cast<std::size_t>(count)].time_ns = detail::clock_now(CLOCK_REALTIME);
     }
     ++count;
     held_.reset();

@@ -7,6 +7,7 @@
 #include <string>
 #include <thread>
 
+#include "drivers/io/socket_options.hpp"
 #include "drivers/velodyne/velodyne_packet.hpp"
 
 namespace lrodom::drivers::io {
@@ -14,12 +15,6 @@ namespace {
 
 // A replay waiting for room in the ring checks this often (a scan takes milliseconds to use).
 constexpr std::chrono::microseconds kFullRingPoll{200};
-
-core::TimeNs realtime_now_ns() noexcept {
-  timespec t{};
-  clock_gettime(CLOCK_REALTIME, &t);
-  return core::from_timespec(t);
-}
 
 }  // namespace
 
@@ -120,7 +115,7 @@ void LidarDriverThread::RingSink::publish_scan() noexcept {
 }
 
 void LidarDriverThread::run() noexcept {
-  last_data_ns_ = realtime_now_ns();
+  last_data_ns_ = detail::clock_now(CLOCK_REALTIME);
   while (!stop_requested_.load(std::memory_order_relaxed)) {
     ++local_stats_.loop_iterations;
     const LidarSourceRead r = source_->read(*batch_, ports_, config_.poll_timeout_ms);
@@ -136,7 +131,7 @@ void LidarDriverThread::run() noexcept {
       data = true;
     }
     if (data) {
-      last_data_ns_ = realtime_now_ns();
+      last_data_ns_ = detail::clock_now(CLOCK_REALTIME);
     } else {
       handle_silence();
     }
@@ -176,7 +171,7 @@ void LidarDriverThread::advance_watermark() noexcept {
 
 void LidarDriverThread::handle_silence() noexcept {
   if (config_.silence_ns <= 0) return;
-  const core::TimeNs now = realtime_now_ns();
+  const core::TimeNs now = detail::clock_now(CLOCK_REALTIME);
   if (now - last_data_ns_ < config_.silence_ns) return;
   if (assembler_.has_open_scan()) {
     // The head stopped or the sensor went away mid-revolution: hand on what there is.

@@ -1,7 +1,5 @@
 #include "tools/bench/sensor_setup.hpp"
 
-#include <cmath>
-
 namespace lrodom::bench {
 
 SensorSetup sensor_setup_of(const daemon::SensorsConfig& sensors) {
@@ -23,7 +21,7 @@ SensorSetup sensor_setup_of(const sim::Scenario& s) {
   d.radar.base_id = s.radar.config.base_id;
   d.radar.latency_ns = s.radar.config.frame_ready_delay_ns;
   d.imu.latency_ns = s.imu.frame_ready_delay_ns;
-  d.scan_wait_ns = std::llround(2e9 / s.imu.config.rate_hz);
+  d.scan_wait_ns = daemon::scan_wait_for(s.imu.config.rate_hz);
   drivers::xsens::MtiCanIds& ids = d.imu.ids;
   ids.sample_time = s.imu.sample_time_id;
   ids.group_counter = s.imu.group_counter_id;
