@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "test/daemon/app/child_process.hpp"
+#include "test/support/has_text.hpp"
 #include "test/tools/sim/runner/check_scenario.hpp"
 #include "tools/sim/scenario/scenario_loader.hpp"
 
@@ -63,9 +64,7 @@ std::vector<std::string> replay_args(const std::string& tum) {
           "--replay-candump", run().file("can.log"), "--tum-out", tum};
 }
 
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using lrodom::test::has;
 
 // Every line a TUM pose: eight numbers, the last line ended.
 bool whole_tum(const std::string& text) {

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "test/daemon/config/config_text.hpp"
+#include "test/support/has_text.hpp"
 
 namespace lrodom::daemon {
 namespace {
@@ -13,9 +14,7 @@ namespace {
 using test::error_of;
 using test::kSimulatorSensors;
 
-bool has(const std::string& message, const std::string& part) {
-  return message.find(part) != std::string::npos;
-}
+using lrodom::test::has;
 
 core::PipelineConfig odometry(const std::string& section) {
   return parse_config(kSimulatorSensors + "odometry:\n" + section, "test.yaml").odometry;

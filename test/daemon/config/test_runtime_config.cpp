@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "test/daemon/config/config_text.hpp"
+#include "test/support/has_text.hpp"
 
 namespace lrodom::daemon {
 namespace {
@@ -11,9 +12,7 @@ namespace {
 using test::error_of;
 using test::kSimulatorSensors;
 
-bool has(const std::string& message, const std::string& part) {
-  return message.find(part) != std::string::npos;
-}
+using lrodom::test::has;
 
 TEST(RuntimeConfig, AbsentSectionsGiveTheDefaults) {
   const LrodomdConfig c = parse_config(kSimulatorSensors, "test.yaml");

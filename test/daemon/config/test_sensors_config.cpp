@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "test/daemon/config/config_text.hpp"
+#include "test/support/has_text.hpp"
 
 namespace lrodom::daemon {
 namespace {
@@ -16,9 +17,7 @@ using test::error_of;
 using test::kSimulatorSensors;
 using test::with;
 
-bool has(const std::string& message, const std::string& part) {
-  return message.find(part) != std::string::npos;
-}
+using lrodom::test::has;
 
 TEST(SensorsConfig, ReadsTheSimulatorsFile) {
   const SensorsConfig s = parse_config(kSimulatorSensors, "run.yaml").sensors;
