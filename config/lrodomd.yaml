@@ -187,6 +187,7 @@ odometry:
 # CAP_IPC_LOCK or the matching rlimits) is a warning at start-up; it runs on without it.
 runtime:
   scan_budget_ms: 50            # core time per scan; a scan over it is an overrun (counted)
+  stall_after_ms: 1000          # a thread's heartbeat still for this long: stalled (200..60000)
   lock_memory: false            # mlockall once everything is allocated: no page faults later
   threads:                      # priority 0: the normal scheduler; 1..99: SCHED_FIFO
     lidar: {priority: 0, cpus: []}      # cpus: the CPUs it may run on ([] : any)

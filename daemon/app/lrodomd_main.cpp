@@ -1,7 +1,7 @@
 // lrodomd: the odometry daemon. Start-up order (DESIGN.md): configuration and logger, every ring
 // and buffer preallocated, mlockall, the threads; then this thread supervises: it waits for
-// SIGINT or SIGTERM (or a replay's end), reports counters of trouble at a limited rate, and
-// shuts the threads down in order.
+// SIGINT or SIGTERM (or a replay's end), watches every thread's heartbeat, reports counters of
+// trouble at a limited rate, and shuts the threads down in order.
 
 #include <signal.h>
 #include <sys/resource.h>
@@ -23,6 +23,7 @@
 #include "daemon/app/trouble_counters.hpp"
 #include "daemon/config/config_error.hpp"
 #include "daemon/config/lrodomd_config.hpp"
+#include "daemon/runtime/heartbeat_monitor.hpp"
 #include "daemon/runtime/runtime.hpp"
 #include "daemon/runtime/thread_setup.hpp"
 #include "drivers/capture/candump_reader.hpp"
@@ -57,6 +58,15 @@ void report(const RuntimeSummary& s, double wall_s, double cpu_s) {
                c.scan_ms_p50, c.scan_ms_p99, c.scan_ms_max, c.overruns);
   spdlog::info("CPU: {:.2f} s over {:.1f} s running, {:.1f} % of one core (every thread)", cpu_s,
                wall_s, wall_s > 0.0 ? 100.0 * cpu_s / wall_s : 0.0);
+}
+
+void report(const HeartbeatChange& c) {
+  const double s = std::chrono::duration<double>(c.still_for).count();
+  if (c.stalled) {
+    spdlog::error("thread {} has made no progress for {:.1f} s: stalled", c.thread, s);
+  } else {
+    spdlog::warn("thread {} is making progress again (stalled {:.1f} s)", c.thread, s);
+  }
 }
 
 int run(const CommandLine& cl) {
@@ -125,6 +135,8 @@ int run(const CommandLine& cl) {
                    ? std::string("live")
                    : "live, the CAN bus from " + cl.can_from_candump);
 
+  HeartbeatMonitor heartbeats(std::chrono::nanoseconds(config.runtime.stall_after_ns));
+  for (const drivers::io::WorkerThread* w : runtime->workers()) heartbeats.watch(*w, started);
   CounterLog counters;
   auto next_counters = started;
   for (;;) {
@@ -136,6 +148,7 @@ int run(const CommandLine& cl) {
     }
     if (cl.replay && runtime->replay_done()) break;
     const auto now = std::chrono::steady_clock::now();
+    for (const HeartbeatChange& c : heartbeats.check(now)) report(c);
     if (now >= next_counters) {
       for_each_trouble_counter(runtime->summary(), [&](std::string_view what, std::uint64_t n) {
         counters.update(what, n, now);

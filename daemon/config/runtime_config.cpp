@@ -45,6 +45,9 @@ RuntimeConfig read_runtime(YamlMap& m) {
   c.scan_budget_ns = static_cast<core::TimeNs>(std::llround(
       1e6 * m.number("scan_budget_ms", static_cast<double>(c.scan_budget_ns) / 1e6,
                      Range{0.0, 10'000.0, true, false, "ms"})));
+  c.stall_after_ns = static_cast<core::TimeNs>(std::llround(
+      1e6 * m.number("stall_after_ms", static_cast<double>(c.stall_after_ns) / 1e6,
+                     Range{200.0, 60'000.0, false, false, "ms"})));
   c.lock_memory = m.boolean("lock_memory", c.lock_memory);
   {
     YamlMap t = m.map("threads");

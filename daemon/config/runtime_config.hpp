@@ -30,6 +30,9 @@ struct RuntimeConfig {
   // A scan that takes the core longer than this is an overrun (counted; the watchdog of part 2
   // stops being petted). A VLP-16 turns at 10 Hz: half its period.
   core::TimeNs scan_budget_ns = 50'000'000;
+  // A thread whose heartbeat has not advanced for this long is stalled (logged; part 2's
+  // watchdog stops being petted). Every loop beats at least once per driver poll (100 ms).
+  core::TimeNs stall_after_ns = 1'000'000'000;
   // Ring capacities, powers of two. Scans are large (a slot holds a whole revolution).
   std::size_t lidar_ring = 4;
   std::size_t radar_ring = 64;

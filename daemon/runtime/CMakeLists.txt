@@ -2,6 +2,7 @@
 # driver threads, and the real-time set-up the configuration asks for.
 add_library(lrodom_daemon_runtime STATIC
   thread_setup.cpp
+  heartbeat_monitor.cpp
   core_thread.cpp
   publisher_thread.cpp
   runtime.cpp)

@@ -31,19 +31,12 @@ CoreThread::CoreThread(const CoreThreadConfig& config, CoreInputs inputs, PoseRi
 CoreThread::~CoreThread() { stop(); }
 
 void CoreThread::start() {
-  if (thread_.joinable()) return;
-  thread_ = std::thread([this] { run(); });
+  worker_.start([this] { run(); });
 }
 
-void CoreThread::stop() {
-  if (!thread_.joinable()) return;
-  stop_requested_.store(true, std::memory_order_relaxed);
-  thread_.join();
-}
+void CoreThread::stop() { worker_.stop(); }
 
-void CoreThread::join() {
-  if (thread_.joinable()) thread_.join();
-}
+void CoreThread::join() { worker_.join(); }
 
 std::array<core::StreamView, core::kInputStreams> CoreThread::views() noexcept {
   std::array<core::StreamView, core::kInputStreams> v;
@@ -59,8 +52,8 @@ std::array<core::StreamView, core::kInputStreams> CoreThread::views() noexcept {
 
 void CoreThread::run() noexcept {
   std::chrono::microseconds idle_wait = kFirstIdleWait;
-  while (!stop_requested_.load(std::memory_order_relaxed)) {
-    ++local_stats_.loop_iterations;
+  while (!worker_.stop_requested()) {
+    worker_.beat();
     const std::array<core::StreamView, core::kInputStreams> v = views();
     const std::optional<core::InputStream> next = merger_.next(v);
     if (!next) {
@@ -135,7 +128,8 @@ void CoreThread::take_lidar() noexcept {
 
 void CoreThread::hand_on(const core::LioOutput& out) noexcept {
   bool pushed = poses_.try_push(out);
-  while (!pushed && config_.wait_when_full && !stop_requested_.load(std::memory_order_relaxed)) {
+  while (!pushed && config_.wait_when_full && !worker_.stop_requested()) {
+    worker_.beat();
     std::this_thread::sleep_for(kFirstIdleWait);
     pushed = poses_.try_push(out);
   }

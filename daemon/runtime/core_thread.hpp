@@ -13,7 +13,6 @@
 #include <functional>
 #include <memory>
 #include <string>
-#include <thread>
 
 #include "core/common/spsc_ring.hpp"
 #include "core/common/stream_watermark.hpp"
@@ -24,6 +23,7 @@
 #include "drivers/io/can_driver_thread.hpp"
 #include "drivers/io/lidar_driver_thread.hpp"
 #include "drivers/io/published_stats.hpp"
+#include "drivers/io/worker_thread.hpp"
 
 namespace lrodom::daemon {
 
@@ -72,7 +72,6 @@ struct CoreStats {
   std::uint64_t allocations_after_warmup = 0;  // with allocation_counter
   core::MergerStats merger;
   core::PipelineStats pipeline;
-  std::uint64_t loop_iterations = 0;  // advances while the thread is alive (a heartbeat)
   bool finished = false;              // every stream finished and drained
   bool stopped = false;               // the thread has ended; these are its final counts
 };
@@ -95,7 +94,8 @@ class CoreThread {
     return finished_.load(std::memory_order_acquire);
   }
   CoreStats stats() const { return published_.read(); }
-  std::thread::native_handle_type native_handle() { return thread_.native_handle(); }
+  // Its name and heartbeat for a supervisor; its handle for the daemon's scheduling.
+  drivers::io::WorkerThread& worker() noexcept { return worker_; }
 
  private:
   void run() noexcept;
@@ -114,12 +114,10 @@ class CoreThread {
   core::TimeNs max_scan_ns_ = 0;
   CoreStats local_stats_;
 
-  // Relaxed: a flag with no data attached.
-  std::atomic<bool> stop_requested_{false};
   // Release and acquire (run(), finished()): it publishes the outputs pushed before it.
   std::atomic<bool> finished_{false};
   drivers::io::PublishedStats<CoreStats> published_;
-  std::thread thread_;
+  drivers::io::WorkerThread worker_{"lrodom-core"};  // last: ends before what it uses goes
 };
 
 }  // namespace lrodom::daemon

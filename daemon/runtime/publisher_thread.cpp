@@ -26,23 +26,16 @@ PublisherThread::PublisherThread(PoseRing& poses, const CoreThread& core,
 PublisherThread::~PublisherThread() { stop(); }
 
 void PublisherThread::start() {
-  if (thread_.joinable()) return;
-  thread_ = std::thread([this] { run(); });
+  worker_.start([this] { run(); });
 }
 
-void PublisherThread::stop() {
-  if (!thread_.joinable()) return;
-  stop_requested_.store(true, std::memory_order_relaxed);
-  thread_.join();
-}
+void PublisherThread::stop() { worker_.stop(); }
 
-void PublisherThread::join() {
-  if (thread_.joinable()) thread_.join();
-}
+void PublisherThread::join() { worker_.join(); }
 
 void PublisherThread::run() noexcept {
   for (;;) {
-    ++local_stats_.loop_iterations;
+    worker_.beat();
     // Read before the ring: once the core has finished, an empty ring stays empty.
     const bool core_finished = core_.finished();
     bool took = false;
@@ -52,7 +45,7 @@ void PublisherThread::run() noexcept {
       took = true;
     }
     if (published_.due()) published_.publish_now_and_then(local_stats_);
-    if (core_finished || stop_requested_.load(std::memory_order_relaxed)) break;
+    if (core_finished || worker_.stop_requested()) break;
     if (!took) std::this_thread::sleep_for(kIdleWait);
   }
   local_stats_.stopped = true;

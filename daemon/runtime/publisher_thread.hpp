@@ -6,13 +6,12 @@
 //
 // It ends once the core has finished and the ring is empty, or at stop().
 
-#include <atomic>
 #include <fstream>
 #include <string>
-#include <thread>
 
 #include "daemon/runtime/core_thread.hpp"
 #include "drivers/io/published_stats.hpp"
+#include "drivers/io/worker_thread.hpp"
 
 namespace lrodom::daemon {
 
@@ -20,7 +19,6 @@ struct PublisherStats {
   std::uint64_t outputs = 0;      // taken from the ring
   std::uint64_t poses_written = 0;  // valid ones, to --tum-out
   std::uint64_t write_errors = 0;   // the file could not be written (disk full): counted, kept on
-  std::uint64_t loop_iterations = 0;  // a heartbeat
   bool stopped = false;
 };
 
@@ -37,7 +35,8 @@ class PublisherThread {
   void join();  // waits for it to end by itself (the core finished, the ring drained)
 
   PublisherStats stats() const { return published_.read(); }
-  std::thread::native_handle_type native_handle() { return thread_.native_handle(); }
+  // Its name and heartbeat for a supervisor; its handle for the daemon's scheduling.
+  drivers::io::WorkerThread& worker() noexcept { return worker_; }
 
  private:
   void run() noexcept;
@@ -48,10 +47,8 @@ class PublisherThread {
   std::ofstream tum_;
   bool writing_tum_ = false;
   PublisherStats local_stats_;
-  // Relaxed: a flag with no data attached.
-  std::atomic<bool> stop_requested_{false};
   drivers::io::PublishedStats<PublisherStats> published_;
-  std::thread thread_;
+  drivers::io::WorkerThread worker_{"lrodom-publish"};  // last: ends before what it uses goes
 };
 
 }  // namespace lrodom::daemon

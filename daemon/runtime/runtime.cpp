@@ -125,18 +125,22 @@ Runtime::~Runtime() { shutdown(); }
 
 std::vector<std::string> Runtime::start() {
   std::vector<std::string> warnings;
-  const auto apply = [&](pthread_t t, const char* name, const ThreadConfig& c) {
-    for (std::string& w : apply_thread_config(t, name, c)) warnings.push_back(std::move(w));
+  const auto apply = [&](drivers::io::WorkerThread& t, const ThreadConfig& c) {
+    for (std::string& w : apply_thread_config(t, c)) warnings.push_back(std::move(w));
   };
   publisher_->start();
-  apply(publisher_->native_handle(), "lrodom-publish", config_.runtime.publisher_thread);
+  apply(publisher_->worker(), config_.runtime.publisher_thread);
   core_->start();
-  apply(core_->native_handle(), "lrodom-core", config_.runtime.core_thread);
+  apply(core_->worker(), config_.runtime.core_thread);
   can_->start();
-  apply(can_->native_handle(), "lrodom-can", config_.runtime.can_thread);
+  apply(can_->worker(), config_.runtime.can_thread);
   lidar_->start();
-  apply(lidar_->native_handle(), "lrodom-lidar", config_.runtime.lidar_thread);
+  apply(lidar_->worker(), config_.runtime.lidar_thread);
   return warnings;
+}
+
+std::vector<const drivers::io::WorkerThread*> Runtime::workers() {
+  return {&lidar_->worker(), &can_->worker(), &core_->worker(), &publisher_->worker()};
 }
 
 void Runtime::shutdown() {

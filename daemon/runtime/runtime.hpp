@@ -73,6 +73,8 @@ class Runtime {
   // Starts the threads (publisher, core, CAN, LiDAR), named, with the configured priorities
   // and CPU sets; returns a warning for each refused one.
   std::vector<std::string> start();
+  // Every thread, for a supervisor to watch their heartbeats.
+  std::vector<const drivers::io::WorkerThread*> workers();
   // The core has used every input of a replay (both captures read to their ends).
   bool replay_done() const noexcept { return core_->finished(); }
   // Stops the drivers, lets the core use what they delivered, drains the publisher. Idempotent.

@@ -8,11 +8,11 @@
 
 namespace lrodom::daemon {
 
-std::vector<std::string> apply_thread_config(pthread_t thread, const std::string& name,
+std::vector<std::string> apply_thread_config(drivers::io::WorkerThread& worker,
                                              const ThreadConfig& config) {
   std::vector<std::string> warnings;
-  // Names show in top, ps -L and gdb.
-  pthread_setname_np(thread, name.substr(0, 15).c_str());
+  const pthread_t thread = worker.native_handle();
+  const std::string& name = worker.name();
   if (config.priority > 0) {
     sched_param param{};
     param.sched_priority = config.priority;

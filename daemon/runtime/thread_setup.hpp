@@ -4,18 +4,17 @@
 // RLIMIT_MEMLOCK, a CPU that does not exist) comes back as a warning to log, and the daemon runs
 // on without it.
 
-#include <pthread.h>
-
 #include <string>
 #include <vector>
 
 #include "daemon/config/runtime_config.hpp"
+#include "drivers/io/worker_thread.hpp"
 
 namespace lrodom::daemon {
 
-// Names the thread (15 characters at most, as Linux allows) and applies `config`; returns one
-// warning per refused setting, naming the thread and the reason.
-std::vector<std::string> apply_thread_config(pthread_t thread, const std::string& name,
+// Applies `config` to a running thread; returns one warning per refused setting, naming the
+// thread and the reason.
+std::vector<std::string> apply_thread_config(drivers::io::WorkerThread& thread,
                                              const ThreadConfig& config);
 
 // mlockall(MCL_CURRENT | MCL_FUTURE); the warning when refused, else empty.

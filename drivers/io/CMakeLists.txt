@@ -9,7 +9,8 @@ add_library(lrodom_drivers_io STATIC
   lidar_driver_thread.cpp
   can_dispatcher.cpp
   can_frame_source.cpp
-  can_driver_thread.cpp)
+  can_driver_thread.cpp
+  worker_thread.cpp)
 target_include_directories(lrodom_drivers_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lrodom_drivers_io PUBLIC lrodom_core_common lrodom_drivers_can
                                         lrodom_drivers_capture lrodom_drivers_velodyne

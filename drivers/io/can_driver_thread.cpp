@@ -1,7 +1,5 @@
 #include "drivers/io/can_driver_thread.hpp"
 
-#include <pthread.h>
-
 #include <chrono>
 #include <ctime>
 #include <stdexcept>
@@ -19,7 +17,8 @@ CanDriverThread::CanDriverThread(const CanDriverConfig& config,
       radar_ring_(radar_ring),
       imu_ring_(imu_ring),
       watermarks_(watermarks),
-      batch_(std::make_unique<std::array<can::CanFrame, kMaxCanBatch>>()) {
+      batch_(std::make_unique<std::array<can::CanFrame, kMaxCanBatch>>()),
+      worker_(config.thread_name) {
   if (config.buses.empty() || config.buses.size() > can::kMaxBuses) {
     throw std::invalid_argument("can: " + std::to_string(config.buses.size()) +
                                 " buses configured (1.." + std::to_string(can::kMaxBuses) + ")");
@@ -38,24 +37,16 @@ CanDriverThread::CanDriverThread(const CanDriverConfig& config,
 CanDriverThread::~CanDriverThread() { stop(); }
 
 void CanDriverThread::start() {
-  if (thread_.joinable()) return;
-  stop_requested_.store(false, std::memory_order_relaxed);
-  thread_ = std::thread([this] { run(); });
-  // Names show in top, ps -L and gdb; Linux allows 15 characters.
-  pthread_setname_np(thread_.native_handle(), config_.thread_name.substr(0, 15).c_str());
+  worker_.start([this] { run(); });
 }
 
-void CanDriverThread::stop() {
-  if (!thread_.joinable()) return;
-  stop_requested_.store(true, std::memory_order_relaxed);
-  thread_.join();
-}
+void CanDriverThread::stop() { worker_.stop(); }
 
 CanDriverStats CanDriverThread::stats() const { return published_.read(); }
 
 void CanDriverThread::run() noexcept {
-  while (!stop_requested_.load(std::memory_order_relaxed)) {
-    ++local_stats_.loop_iterations;
+  while (!worker_.stop_requested()) {
+    worker_.beat();
     const CanSourceRead r = source_->read(*batch_, config_.poll_timeout_ms);
     for (int i = 0; i < r.count; ++i) handle((*batch_)[static_cast<std::size_t>(i)]);
     if (r.count == 0 && config_.watermarks_follow_clock) {
@@ -113,7 +104,8 @@ CanDriverThread::Push CanDriverThread::push(Ring& ring, const Item& item,
   bool pushed = ring.try_push(item);
   if (!pushed && !config_.wait_when_full) return Push::kDropped;
   // Replay: the consumer sets the pace. Poll for room, but keep seeing a stop request.
-  while (!pushed && !stop_requested_.load(std::memory_order_relaxed)) {
+  while (!pushed && !worker_.stop_requested()) {
+    worker_.beat();
     std::this_thread::sleep_for(std::chrono::microseconds(200));
     pushed = ring.try_push(item);
   }

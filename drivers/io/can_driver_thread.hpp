@@ -8,13 +8,11 @@
 // IMU sample taken by T - watermark_lookahead_ns.
 
 #include <array>
-#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "core/common/imu_sample.hpp"
@@ -24,6 +22,7 @@
 #include "drivers/io/can_dispatcher.hpp"
 #include "drivers/io/can_frame_source.hpp"
 #include "drivers/io/published_stats.hpp"
+#include "drivers/io/worker_thread.hpp"
 
 namespace lrodom::drivers::io {
 
@@ -71,7 +70,6 @@ struct CanDriverStats {
   std::uint64_t radar_scans_late = 0;
   std::uint64_t imu_samples_late = 0;
   CanSourceCounters source;
-  std::uint64_t loop_iterations = 0;  // advances while the thread is alive (a heartbeat)
   bool finished = false;              // a replay reached the end of its log
   bool stopped = false;               // the thread has ended; these are its final counts
 };
@@ -91,8 +89,8 @@ class CanDriverThread {
 
   // Safe from any thread.
   CanDriverStats stats() const;
-  // For the daemon to set the thread's scheduling and CPU set after start().
-  std::thread::native_handle_type native_handle() { return thread_.native_handle(); }
+  // Its name and heartbeat for a supervisor; its handle for the daemon's scheduling.
+  WorkerThread& worker() noexcept { return worker_; }
 
  private:
   void run() noexcept;
@@ -117,10 +115,8 @@ class CanDriverThread {
   std::unique_ptr<std::array<can::CanFrame, kMaxCanBatch>> batch_;
   CanDriverStats local_stats_;
 
-  // Relaxed: a flag with no data attached; the thread sees it within one poll timeout.
-  std::atomic<bool> stop_requested_{false};
   PublishedStats<CanDriverStats> published_;
-  std::thread thread_;
+  WorkerThread worker_;  // last: the thread ends before the members it uses go
 };
 
 }  // namespace lrodom::drivers::io

@@ -1,7 +1,5 @@
 #include "drivers/io/lidar_driver_thread.hpp"
 
-#include <pthread.h>
-
 #include <chrono>
 #include <ctime>
 #include <string>
@@ -72,31 +70,23 @@ LidarDriverThread::LidarDriverThread(const LidarDriverConfig& config,
       watermark_(watermark),
       sink_(*this, ring),
       assembler_(config.assembler, sink_),
-      batch_(std::make_unique<std::array<ReceivedDatagram, kMaxBatch>>()) {}
+      batch_(std::make_unique<std::array<ReceivedDatagram, kMaxBatch>>()),
+      worker_(config.thread_name) {}
 
 LidarDriverThread::~LidarDriverThread() { stop(); }
 
 void LidarDriverThread::start() {
-  if (thread_.joinable()) return;
-  stop_requested_.store(false, std::memory_order_relaxed);
-  thread_ = std::thread([this] { run(); });
-  // Names show in top, ps -L and gdb; Linux allows 15 characters.
-  pthread_setname_np(thread_.native_handle(), config_.thread_name.substr(0, 15).c_str());
+  worker_.start([this] { run(); });
 }
 
-void LidarDriverThread::stop() {
-  if (!thread_.joinable()) return;
-  stop_requested_.store(true, std::memory_order_relaxed);
-  thread_.join();
-}
+void LidarDriverThread::stop() { worker_.stop(); }
 
 LidarDriverStats LidarDriverThread::stats() const { return published_.read(); }
 
 core::LidarScan* LidarDriverThread::RingSink::begin_scan() noexcept {
   slot_ = ring_.try_claim();
-  // Relaxed: the stop flag carries no data.
-  while (slot_ == nullptr && owner_.config_.wait_when_full &&
-         !owner_.stop_requested_.load(std::memory_order_relaxed)) {
+  while (slot_ == nullptr && owner_.config_.wait_when_full && !owner_.worker_.stop_requested()) {
+    owner_.worker_.beat();
     std::this_thread::sleep_for(kFullRingPoll);
     slot_ = ring_.try_claim();
   }
@@ -116,8 +106,8 @@ void LidarDriverThread::RingSink::publish_scan() noexcept {
 
 void LidarDriverThread::run() noexcept {
   last_data_ns_ = detail::clock_now(CLOCK_REALTIME);
-  while (!stop_requested_.load(std::memory_order_relaxed)) {
-    ++local_stats_.loop_iterations;
+  while (!worker_.stop_requested()) {
+    worker_.beat();
     const LidarSourceRead r = source_->read(*batch_, ports_, config_.poll_timeout_ms);
     bool data = false;
     for (int i = 0; i < r.count; ++i) {

@@ -6,12 +6,10 @@
 // nothing is lost. With a watermark (the input merger's, core/common/stream_watermark.hpp) it
 // keeps the stream in time order and says how far it is complete.
 
-#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
-#include <thread>
 
 #include "core/common/lidar_scan.hpp"
 #include "core/common/spsc_ring.hpp"
@@ -19,6 +17,7 @@
 #include "drivers/io/lidar_datagram_source.hpp"
 #include "drivers/io/published_stats.hpp"
 #include "drivers/io/udp_socket_source.hpp"
+#include "drivers/io/worker_thread.hpp"
 #include "drivers/velodyne/scan_assembler.hpp"
 
 namespace lrodom::drivers::io {
@@ -49,7 +48,6 @@ struct LidarDriverStats {
   // not handed on.
   std::uint64_t scans_late = 0;
   std::uint64_t silences = 0;  // live: times the data stopped for silence_ns
-  std::uint64_t loop_iterations = 0;  // advances while the thread is alive (a heartbeat)
   bool finished = false;              // a replay reached the end of its capture
   bool stopped = false;               // the thread has ended; these are its final counts
 };
@@ -77,8 +75,8 @@ class LidarDriverThread {
 
   // Safe from any thread.
   LidarDriverStats stats() const;
-  // For the daemon to set the thread's scheduling and CPU set after start().
-  std::thread::native_handle_type native_handle() { return thread_.native_handle(); }
+  // Its name and heartbeat for a supervisor; its handle for the daemon's scheduling.
+  WorkerThread& worker() noexcept { return worker_; }
   // The live data socket's port as bound (0 for other sources).
   std::uint16_t data_port() const noexcept { return data_port_; }
 
@@ -115,10 +113,8 @@ class LidarDriverThread {
   core::TimeNs last_data_ns_ = 0;  // host time of the last data packet (or of the start)
   LidarDriverStats local_stats_;
 
-  // Relaxed: a flag with no data attached; the thread sees it within one poll timeout.
-  std::atomic<bool> stop_requested_{false};
   PublishedStats<LidarDriverStats> published_;
-  std::thread thread_;
+  WorkerThread worker_;  // last: the thread ends before the members it uses go
 };
 
 }  // namespace lrodom::drivers::io

@@ -5,3 +5,8 @@ target_link_libraries(test_daemon_runtime PRIVATE lrodom_daemon_runtime lrodom_b
 lrodom_target_warnings(test_daemon_runtime)
 gtest_discover_tests(test_daemon_runtime DISCOVERY_MODE PRE_TEST
                      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES TIMEOUT 900)
+
+add_executable(test_daemon_heartbeat test_heartbeat_monitor.cpp)
+target_link_libraries(test_daemon_heartbeat PRIVATE lrodom_daemon_runtime GTest::gtest_main)
+lrodom_target_warnings(test_daemon_heartbeat)
+gtest_discover_tests(test_daemon_heartbeat DISCOVERY_MODE PRE_TEST)

@@ -138,7 +138,7 @@ TEST(LidarDriverThread, LoopbackDeliversTheSameScansAsTheCapture) {
   EXPECT_EQ(stats.source.data_socket.truncated, 0u);
   EXPECT_EQ(stats.source.data_socket.without_kernel_timestamp, 0u);
   EXPECT_EQ(stats.assembler.scans_published, 2u);
-  EXPECT_GT(stats.loop_iterations, 0u);
+  EXPECT_GT(driver->worker().heartbeat(), 0u);
 }
 
 std::unique_ptr<LidarDatagramSource> pcap_source(double speed) {

@@ -1,0 +1,48 @@
+#pragma once
+// The supervisor's view of the threads' heartbeats (worker_thread.hpp). A thread whose loop
+// still runs but whose heartbeat has not advanced for `stall_after` is stalled: deadlocked,
+// blocked where nothing may block, or starved of CPU by higher priorities. It is well again as
+// soon as its heartbeat moves. A loop that has ended (a replay's end, a stop) is not stalled.
+// The supervisor reports the changes; part 2's watchdog is petted only while none is stalled.
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "drivers/io/worker_thread.hpp"
+
+namespace lrodom::daemon {
+
+struct HeartbeatChange {
+  std::string thread;
+  bool stalled = false;                   // it has just stalled; false: it has just recovered
+  std::chrono::nanoseconds still_for{0};  // how long its heartbeat had not moved
+};
+
+class HeartbeatMonitor {
+ public:
+  explicit HeartbeatMonitor(std::chrono::nanoseconds stall_after) : stall_after_(stall_after) {}
+
+  // The threads to watch; each must outlive the monitor.
+  void watch(const drivers::io::WorkerThread& thread, std::chrono::steady_clock::time_point now);
+
+  // Reads every heartbeat at `now`: the threads that have stalled or recovered since the last
+  // check, in the order they were watched.
+  std::vector<HeartbeatChange> check(std::chrono::steady_clock::time_point now);
+
+  // No watched thread stalled at the last check.
+  bool all_alive() const noexcept;
+
+ private:
+  struct Watched {
+    const drivers::io::WorkerThread* thread;
+    std::uint64_t heartbeat;                    // at its last change
+    std::chrono::steady_clock::time_point moved;  // when check() last saw it change
+    bool stalled;
+  };
+  std::chrono::nanoseconds stall_after_;
+  std::vector<Watched> watched_;
+};
+
+}  // namespace lrodom::daemon

@@ -1,0 +1,78 @@
+// WorkerThread: the name the kernel shows, the stop flag the loop sees, the heartbeat it
+// advances, and whether its loop has ended.
+#include "drivers/io/worker_thread.hpp"
+
+#include <gtest/gtest.h>
+#include <pthread.h>
+
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <string>
+#include <thread>
+
+namespace lrodom::drivers::io {
+namespace {
+
+// Waits up to 10 s for `done`.
+template <typename F>
+bool eventually(F done) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return true;
+}
+
+TEST(WorkerThread, KernelSeesTheNameCutToFifteenCharacters) {
+  WorkerThread worker("lrodom-a-very-long-name");
+  EXPECT_EQ(worker.name(), "lrodom-a-very-l");
+  std::atomic<bool> named{false};
+  std::array<char, 16> seen{};
+  worker.start([&] {
+    pthread_getname_np(pthread_self(), seen.data(), seen.size());
+    named.store(true);
+    while (!worker.stop_requested()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  });
+  // The name is set just after the thread starts: read it from outside once the loop runs.
+  ASSERT_TRUE(eventually([&] { return named.load(); }));
+  std::array<char, 16> outside{};
+  ASSERT_EQ(pthread_getname_np(worker.native_handle(), outside.data(), outside.size()), 0);
+  EXPECT_EQ(std::string(outside.data()), "lrodom-a-very-l");
+  worker.stop();
+  EXPECT_TRUE(worker.ended());
+}
+
+TEST(WorkerThread, HeartbeatCountsTheLoopsBeatsAndStopEndsTheLoop) {
+  WorkerThread worker("lrodom-test");
+  std::atomic<int> beats{0};
+  worker.start([&] {
+    while (!worker.stop_requested()) {
+      if (beats.load() < 25) {
+        worker.beat();
+        beats.fetch_add(1);
+      }
+      std::this_thread::sleep_for(std::chrono::microseconds(100));
+    }
+  });
+  ASSERT_TRUE(eventually([&] { return beats.load() == 25; }));
+  EXPECT_EQ(worker.heartbeat(), 25u);
+  EXPECT_FALSE(worker.ended());
+  worker.stop();
+  EXPECT_TRUE(worker.ended());
+  worker.stop();  // idempotent
+}
+
+TEST(WorkerThread, LoopEndingByItselfIsEndedAndJoinWaitsForIt) {
+  WorkerThread worker("lrodom-test");
+  EXPECT_FALSE(worker.ended());  // not started
+  worker.start([&] { worker.beat(); });
+  worker.join();
+  EXPECT_TRUE(worker.ended());
+  EXPECT_EQ(worker.heartbeat(), 1u);
+  EXPECT_FALSE(worker.stop_requested());
+}
+
+}  // namespace
+}  // namespace lrodom::drivers::io
