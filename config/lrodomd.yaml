@@ -42,7 +42,7 @@ sensors:
       rotation_wxyz: [0.991444861, 0, 0.130526192, 0]
   imu:
     type: xsens-mti             # Xsens MTi CAN output
-    interface: can0             # one of the `can:` interfaces (today: the radar's too)
+    interface: can0             # one of the `can:` interfaces (its own, or the radar's)
     rate_hz: 200                # the configured output rate; a longer gap is reported
     sends_sample_time: true     # the MTi's SampleTimeFine is on the bus (else receive times)
     ids: {error: 0x1, sample_time: 0x5, group_counter: 0x6, status_word: 0x11, quaternion: 0x21,

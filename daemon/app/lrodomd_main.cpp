@@ -99,10 +99,9 @@ int run(const CommandLine& cl) {
   RuntimeHooks hooks;
   if (!cl.can_from_candump.empty()) {
     hooks.live_can_source = [&]() -> std::unique_ptr<drivers::io::CanFrameSource> {
-      const DriverSettings d = driver_settings_of(config.sensors);
-      const std::array<drivers::capture::CandumpBus, 1> buses = {{{d.can_interface, 0}}};
       std::string error;
-      auto reader = drivers::capture::CandumpReader::open(cl.can_from_candump, buses, error);
+      auto reader = drivers::capture::CandumpReader::open(
+          cl.can_from_candump, candump_buses(driver_settings_of(config.sensors)), error);
       if (!reader) throw InputError(error);
       return std::make_unique<drivers::io::CandumpFrameSource>(std::move(reader), 1.0, true);
     };

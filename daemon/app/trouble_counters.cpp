@@ -37,10 +37,18 @@ void for_each_trouble_counter(const RuntimeSummary& s,
     f("can log: lines too long", r->too_long);
   }
   f("can log: could not be read to its end", s.can.source.replay_failed ? 1 : 0);
-  if (const auto& k = s.can.source.socket) {
-    f("can: bus down, attempts to reopen it (with backoff)", k->reopen_attempts);
-    f("can: frames the kernel dropped", k->kernel_dropped);
-    f("can: receive errors", k->errors_out_of_memory + k->errors_bad_socket + k->errors_other);
+  // Each bus under its interface's name (with one bus, plain "can").
+  const auto bus_name = [&](std::size_t i) {
+    return s.can_interfaces.size() > 1 && i < s.can_interfaces.size() ? s.can_interfaces[i]
+                                                                      : std::string("can");
+  };
+  for (std::size_t i = 0; i < s.can.source.sockets.size(); ++i) {
+    const auto& k = s.can.source.sockets[i];
+    if (!k) continue;
+    const std::string name = bus_name(i);
+    f(name + ": bus down, attempts to reopen it (with backoff)", k->reopen_attempts);
+    f(name + ": frames the kernel dropped", k->kernel_dropped);
+    f(name + ": receive errors", k->errors_out_of_memory + k->errors_bad_socket + k->errors_other);
   }
   f("can: radar cycles dropped (ring full)", s.can.radar_scans_dropped);
   f("can: IMU samples dropped (ring full)", s.can.imu_samples_dropped);
@@ -48,7 +56,7 @@ void for_each_trouble_counter(const RuntimeSummary& s,
   f("can: IMU samples behind the stream's time", s.can.imu_samples_late);
   for (std::size_t i = 0; i < s.can.bus_count; ++i) {
     const drivers::io::CanBusStats& b = s.can.buses[i];
-    f("can: frames no decoder claims", b.dispatch.unclaimed_frames);
+    f(bus_name(i) + ": frames no decoder claims", b.dispatch.unclaimed_frames);
     if (b.radar) f("radar: cycles dropped incomplete", b.radar->dropped.total());
     if (b.radar) f("radar: frames with a wrong length", b.radar->wrong_dlc_frames);
     if (b.imu) {

@@ -14,5 +14,5 @@ add_library(lrodom_daemon_config STATIC
 target_include_directories(lrodom_daemon_config PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lrodom_daemon_config
   PUBLIC lrodom_core_pipeline lrodom_drivers_velodyne lrodom_drivers_smartmicro
-         lrodom_drivers_xsens yaml-cpp Eigen3::Eigen)
+         lrodom_drivers_xsens lrodom_drivers_io yaml-cpp Eigen3::Eigen)
 lrodom_target_warnings(lrodom_daemon_config)

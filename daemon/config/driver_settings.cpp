@@ -10,11 +10,6 @@ namespace lrodom::daemon {
 core::TimeNs scan_wait_for(double imu_rate_hz) { return std::llround(2e9 / imu_rate_hz); }
 
 DriverSettings driver_settings_of(const SensorsConfig& sensors) {
-  if (sensors.imu.interface != sensors.radar.interface) {
-    throw ConfigError("sensors.imu.interface: " + sensors.imu.interface +
-                      " is not allowed (the radar's bus, " + sensors.radar.interface +
-                      ": the CAN path reads one bus)");
-  }
   DriverSettings out;
   out.lidar.model = sensors.lidar.model;
   out.lidar.cut_azimuth_deg = sensors.lidar.cut_azimuth_deg;
@@ -23,7 +18,11 @@ DriverSettings driver_settings_of(const SensorsConfig& sensors) {
   }
   out.lidar_data_port = sensors.lidar.data_port;
   out.lidar_position_port = sensors.lidar.position_port;
-  out.can_interface = sensors.radar.interface;
+  out.can_interfaces = {sensors.radar.interface};
+  if (sensors.imu.interface != sensors.radar.interface) {
+    out.can_interfaces.push_back(sensors.imu.interface);
+    out.imu_bus = 1;
+  }
   out.radar.base_id = sensors.radar.base_id;
   out.radar.latency_ns = sensors.radar.latency_ns;
   out.imu.ids = sensors.imu.ids;
@@ -31,6 +30,22 @@ DriverSettings driver_settings_of(const SensorsConfig& sensors) {
   out.imu.sensor_sends_sample_time = sensors.imu.sends_sample_time;
   out.scan_wait_ns = scan_wait_for(sensors.imu.rate_hz);
   return out;
+}
+
+std::vector<drivers::io::CanBusConfig> can_bus_configs(const DriverSettings& d) {
+  std::vector<drivers::io::CanBusConfig> buses(d.can_interfaces.size());
+  for (std::size_t i = 0; i < buses.size(); ++i) buses[i].bus = static_cast<std::uint8_t>(i);
+  buses[d.radar_bus].radar = d.radar;
+  buses[d.imu_bus].imu = d.imu;
+  return buses;
+}
+
+std::vector<drivers::capture::CandumpBus> candump_buses(const DriverSettings& d) {
+  std::vector<drivers::capture::CandumpBus> buses;
+  for (std::size_t i = 0; i < d.can_interfaces.size(); ++i) {
+    buses.push_back({d.can_interfaces[i], static_cast<std::uint8_t>(i)});
+  }
+  return buses;
 }
 
 namespace {

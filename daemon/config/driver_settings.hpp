@@ -4,10 +4,13 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/common/time.hpp"
 #include "daemon/config/runtime_config.hpp"
 #include "daemon/config/sensors_config.hpp"
+#include "drivers/capture/candump_reader.hpp"
+#include "drivers/io/can_dispatcher.hpp"
 #include "drivers/smartmicro/radar_cycle_assembler.hpp"
 #include "drivers/velodyne/scan_assembler.hpp"
 #include "drivers/xsens/imu_sample_assembler.hpp"
@@ -18,7 +21,11 @@ struct DriverSettings {
   drivers::velodyne::ScanAssemblerConfig lidar;
   std::uint16_t lidar_data_port = 2368;
   std::uint16_t lidar_position_port = 8308;
-  std::string can_interface;  // the radar's and the IMU's bus
+  // The buses the radar and the IMU are on, in CanFrame::bus order: the radar's, then the
+  // IMU's if it has its own.
+  std::vector<std::string> can_interfaces;
+  std::uint8_t radar_bus = 0;
+  std::uint8_t imu_bus = 0;
   drivers::smartmicro::RadarCycleConfig radar;
   drivers::xsens::ImuSampleAssemblerConfig imu;
   // The input merger's wait after a scan's end for the IMU sample past it: two IMU periods
@@ -32,9 +39,12 @@ struct DriverSettings {
 // The merger's wait after a scan's end for the IMU sample past it: two periods of the IMU.
 core::TimeNs scan_wait_for(double imu_rate_hz);
 
-// Throws ConfigError when the sensors cannot be read as configured: today's CAN path reads one
-// bus, so the radar and the IMU must share it.
 DriverSettings driver_settings_of(const SensorsConfig& sensors);
+
+// The CAN buses as the CAN thread's dispatchers take them (each with the decoders of the sensors
+// on it) and as a candump log names them.
+std::vector<drivers::io::CanBusConfig> can_bus_configs(const DriverSettings& drivers);
+std::vector<drivers::capture::CandumpBus> candump_buses(const DriverSettings& drivers);
 
 // Throws ConfigError when the CAN streams' rings are too small for the look-ahead. The CAN
 // thread is the producer of both: the radar's and the IMU's watermarks trail the log by the

@@ -37,7 +37,7 @@ class HeartbeatMonitor {
  private:
   struct Watched {
     const drivers::io::WorkerThread* thread;
-    std::uint64_t heartbeat;                    // at its last change
+    std::uint64_t heartbeat;                      // at its last change
     std::chrono::steady_clock::time_point moved;  // when check() last saw it change
     bool stalled;
   };

@@ -45,23 +45,25 @@ std::unique_ptr<drivers::io::LidarDatagramSource> pcap_source(const ReplayInputs
 
 std::unique_ptr<drivers::io::CanFrameSource> candump_source(const ReplayInputs& r,
                                                             const DriverSettings& d) {
-  const std::array<drivers::capture::CandumpBus, 1> buses = {{{d.can_interface, 0}}};
   std::string error;
-  auto reader = drivers::capture::CandumpReader::open(r.candump, buses, error);
+  auto reader = drivers::capture::CandumpReader::open(r.candump, candump_buses(d), error);
   if (!reader) throw InputError(error);
   return std::make_unique<drivers::io::CandumpFrameSource>(std::move(reader), r.rate);
 }
 
-// Live: a missing interface is not fatal; the source starts down and reopens with backoff.
+// Live, one socket per bus: a missing interface is not fatal; its socket starts down and
+// reopens with backoff.
 std::unique_ptr<drivers::io::CanFrameSource> socketcan_source(const DriverSettings& d) {
-  drivers::io::SocketCanSourceConfig s;
-  s.interface_name = d.can_interface;
-  s.bus = 0;
-  drivers::io::SocketCanOpenResult opened = drivers::io::SocketCanSource::open(s);
-  if (opened.source) {
-    return std::make_unique<drivers::io::SocketCanFrameSource>(std::move(*opened.source));
+  std::vector<drivers::io::SocketCanSource> sockets;
+  for (std::size_t i = 0; i < d.can_interfaces.size(); ++i) {
+    drivers::io::SocketCanSourceConfig s;
+    s.interface_name = d.can_interfaces[i];
+    s.bus = static_cast<std::uint8_t>(i);
+    drivers::io::SocketCanOpenResult opened = drivers::io::SocketCanSource::open(s);
+    sockets.push_back(opened.source ? std::move(*opened.source)
+                                    : drivers::io::SocketCanSource(-1, s));
   }
-  return std::make_unique<drivers::io::SocketCanFrameSource>(drivers::io::SocketCanSource(-1, s));
+  return std::make_unique<drivers::io::SocketCanFrameSource>(std::move(sockets));
 }
 
 }  // namespace
@@ -96,10 +98,7 @@ Runtime::Runtime(const LrodomdConfig& config, const std::optional<ReplayInputs>&
   }
 
   drivers::io::CanDriverConfig can;
-  drivers::io::CanBusConfig bus;
-  bus.radar = drivers_.radar;
-  bus.imu = drivers_.imu;
-  can.buses = {bus};
+  can.buses = can_bus_configs(drivers_);
   can.wait_when_full = full_speed;
   can.watermark_lookahead_ns = drivers_.can_lookahead_ns;
   can.watermarks_follow_clock = !replay;
@@ -158,7 +157,8 @@ void Runtime::shutdown() {
 }
 
 RuntimeSummary Runtime::summary() const {
-  return {lidar_->stats(), can_->stats(), core_->stats(), publisher_->stats()};
+  return {lidar_->stats(), can_->stats(), drivers_.can_interfaces, core_->stats(),
+          publisher_->stats()};
 }
 
 }  // namespace lrodom::daemon

@@ -55,6 +55,7 @@ struct RuntimeHooks {
 struct RuntimeSummary {
   drivers::io::LidarDriverStats lidar;
   drivers::io::CanDriverStats can;
+  std::vector<std::string> can_interfaces;  // by CanFrame::bus
   CoreStats core;
   PublisherStats publisher;
 };

@@ -1,5 +1,7 @@
 #include "drivers/io/can_frame_source.hpp"
 
+#include <poll.h>
+
 #include <ctime>
 #include <stdexcept>
 #include <thread>
@@ -8,8 +10,37 @@
 
 namespace lrodom::drivers::io {
 
+SocketCanFrameSource::SocketCanFrameSource(SocketCanSource source)
+    : SocketCanFrameSource([&] {
+        std::vector<SocketCanSource> one;
+        one.push_back(std::move(source));
+        return one;
+      }()) {}
+
+SocketCanFrameSource::SocketCanFrameSource(std::vector<SocketCanSource> sources)
+    : sources_(std::move(sources)) {
+  if (sources_.empty() || sources_.size() > can::kMaxBuses) {
+    throw std::invalid_argument("SocketCAN: " + std::to_string(sources_.size()) +
+                                " buses (1.." + std::to_string(can::kMaxBuses) + ")");
+  }
+  std::array<bool, can::kMaxBuses> taken{};
+  for (const SocketCanSource& s : sources_) {
+    const std::uint8_t bus = s.config().bus;
+    if (bus >= can::kMaxBuses || taken[bus]) {
+      throw std::invalid_argument("SocketCAN: bus " + std::to_string(bus) +
+                                  (bus >= can::kMaxBuses ? " out of range" : " given twice"));
+    }
+    taken[bus] = true;
+  }
+}
+
 CanSourceRead SocketCanFrameSource::read(std::span<can::CanFrame> out, int timeout_ms) noexcept {
-  const CanReceiveResult r = source_.receive_batch(out, timeout_ms);
+  return sources_.size() == 1 ? read_one(out, timeout_ms) : read_several(out, timeout_ms);
+}
+
+CanSourceRead SocketCanFrameSource::read_one(std::span<can::CanFrame> out,
+                                             int timeout_ms) noexcept {
+  const CanReceiveResult r = sources_[0].receive_batch(out, timeout_ms);
   if (r.status == CanReceiveStatus::kOk) return {CanSourceStatus::kFrames, r.count};
   // A receive error returns at once and may persist (ENOMEM, a broken descriptor): wait out the
   // timeout so the thread never spins. Timeouts, signals and a downed interface have waited
@@ -20,8 +51,54 @@ CanSourceRead SocketCanFrameSource::read(std::span<can::CanFrame> out, int timeo
   return {CanSourceStatus::kIdle, 0};
 }
 
+CanSourceRead SocketCanFrameSource::read_several(std::span<can::CanFrame> out,
+                                                 int timeout_ms) noexcept {
+  std::size_t count = 0;
+  bool failed = false;
+  const auto take = [&](SocketCanSource& s) {
+    const CanReceiveResult r = s.receive_batch(out.subspan(count), 0);
+    if (r.status == CanReceiveStatus::kOk) count += static_cast<std::size_t>(r.count);
+    failed = failed || r.status == CanReceiveStatus::kError;
+  };
+  // A bus that is down: a reopen attempt if its backoff allows (and its frames, if it opens).
+  for (SocketCanSource& s : sources_) {
+    if (s.interface_down() && count < out.size()) take(s);
+  }
+  std::array<pollfd, can::kMaxBuses> waiters{};
+  std::array<std::size_t, can::kMaxBuses> source_of{};
+  std::size_t open = 0;
+  for (std::size_t i = 0; i < sources_.size(); ++i) {
+    if (sources_[i].interface_down()) continue;
+    waiters[open] = {sources_[i].fd(), POLLIN, 0};
+    source_of[open++] = i;
+  }
+  if (open == 0) {
+    // Every bus down: their reopen attempts come at the next reads.
+    if (count == 0 && timeout_ms > 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(timeout_ms));
+    }
+    return {count > 0 ? CanSourceStatus::kFrames : CanSourceStatus::kIdle,
+            static_cast<int>(count)};
+  }
+  const int ready = ::poll(waiters.data(), open, count > 0 ? 0 : timeout_ms);
+  if (ready > 0) {
+    for (std::size_t k = 0; k < sources_.size() && count < out.size(); ++k) {
+      const std::size_t i = (first_ + k) % sources_.size();
+      for (std::size_t w = 0; w < open; ++w) {
+        if (source_of[w] == i && waiters[w].revents != 0) take(sources_[i]);
+      }
+    }
+    first_ = (first_ + 1) % sources_.size();
+  }
+  // As with one bus: a persistent receive error must not make the thread spin.
+  if (count == 0 && failed && timeout_ms > 0) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(timeout_ms));
+  }
+  return {count > 0 ? CanSourceStatus::kFrames : CanSourceStatus::kIdle, static_cast<int>(count)};
+}
+
 void SocketCanFrameSource::copy_counters(CanSourceCounters& out) const noexcept {
-  out.socket = source_.counters();
+  for (const SocketCanSource& s : sources_) out.sockets[s.config().bus] = s.counters();
 }
 
 CandumpFrameSource::CandumpFrameSource(std::unique_ptr<capture::CandumpReader> reader,

@@ -3,11 +3,13 @@
 // replayed. Both hand out batches of frames through one interface, so the thread (and its tests)
 // does not care which.
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "drivers/can/can_frame.hpp"
 #include "drivers/capture/candump_reader.hpp"
@@ -29,7 +31,8 @@ struct CanSourceRead {
 
 // The source's own counters, copied into the driver's statistics.
 struct CanSourceCounters {
-  std::optional<SocketCanCounters> socket;    // live
+  // Live: each bus's socket, by CanFrame::bus.
+  std::array<std::optional<SocketCanCounters>, can::kMaxBuses> sockets;
   std::optional<capture::CandumpStats> replay;  // replay
   bool replay_failed = false;                 // the log could not be read to its end
 };
@@ -42,14 +45,24 @@ class CanFrameSource {
   virtual void copy_counters(CanSourceCounters& out) const noexcept = 0;
 };
 
+// Live: one SocketCAN socket per bus, each stamping its frames with its own CanFrame::bus. With
+// several it waits on all of them at once, reads the ready ones starting from a different bus
+// each time (so a busy bus cannot starve a quiet one), and gives a bus whose interface is down a
+// reopen attempt at every read, on its own backoff, without holding up the others.
 class SocketCanFrameSource final : public CanFrameSource {
  public:
-  explicit SocketCanFrameSource(SocketCanSource source) : source_(std::move(source)) {}
+  explicit SocketCanFrameSource(SocketCanSource source);
+  // Throws std::invalid_argument for no source, more than can::kMaxBuses, or two on one bus.
+  explicit SocketCanFrameSource(std::vector<SocketCanSource> sources);
   CanSourceRead read(std::span<can::CanFrame> out, int timeout_ms) noexcept override;
   void copy_counters(CanSourceCounters& out) const noexcept override;
 
  private:
-  SocketCanSource source_;
+  CanSourceRead read_one(std::span<can::CanFrame> out, int timeout_ms) noexcept;
+  CanSourceRead read_several(std::span<can::CanFrame> out, int timeout_ms) noexcept;
+
+  std::vector<SocketCanSource> sources_;
+  std::size_t first_ = 0;  // the bus read first next time
 };
 
 // Replays a candump log. speed 0 delivers frames as fast as they are read; speed 1 paces them as

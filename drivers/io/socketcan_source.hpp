@@ -199,6 +199,7 @@ class SocketCanSource {
   int fd() const noexcept { return fd_; }  // -1 while the interface is down
   bool interface_down() const noexcept { return fd_ < 0; }
   const SocketCanInfo& info() const noexcept { return info_; }
+  const SocketCanSourceConfig& config() const noexcept { return config_; }
   const SocketCanCounters& counters() const noexcept { return counters_; }
   // The latest failed reopen attempt (failed_step kNone if none failed); describe_open_failure
   // turns it into a message for the log.

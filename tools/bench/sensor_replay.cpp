@@ -6,13 +6,6 @@
 namespace lrodom::bench {
 namespace {
 
-drivers::io::CanBusConfig bus_config(const ReplayConfig& c) {
-  drivers::io::CanBusConfig bus;
-  bus.radar = c.drivers.radar;
-  bus.imu = c.drivers.imu;
-  return bus;
-}
-
 std::size_t scan_capacity(const ReplayConfig& c) {
   return drivers::velodyne::ScanAssembler::worst_case_points(
       c.drivers.lidar.model.value_or(core::LidarModel::kUnknown));
@@ -22,13 +15,16 @@ std::size_t scan_capacity(const ReplayConfig& c) {
 
 SensorReplay::SensorReplay(const std::string& pcap_path, const std::string& can_path,
                            const ReplayConfig& config)
-    : config_(config), sink_(scan_capacity(config)), dispatcher_(bus_config(config)) {
+    : config_(config), sink_(scan_capacity(config)) {
+  for (const drivers::io::CanBusConfig& bus : daemon::can_bus_configs(config_.drivers)) {
+    dispatchers_.emplace_back(bus);
+  }
   std::string error;
   const std::array<std::uint16_t, 1> ports = {config_.drivers.lidar_data_port};
   pcap_ = drivers::capture::PcapUdpReader::open(pcap_path, ports, error);
   if (!pcap_) throw std::runtime_error(error);
-  const std::array<drivers::capture::CandumpBus, 1> buses = {{{config_.drivers.can_interface, 0}}};
-  can_ = drivers::capture::CandumpReader::open(can_path, buses, error);
+  can_ = drivers::capture::CandumpReader::open(can_path, daemon::candump_buses(config_.drivers),
+                                               error);
   if (!can_) throw std::runtime_error(error);
   assembler_ = std::make_unique<drivers::velodyne::ScanAssembler>(config_.drivers.lidar, sink_);
 }
@@ -111,14 +107,16 @@ void SensorReplay::read_can() {
     imu.finish();
     return;
   }
-  switch (dispatcher_.dispatch(frame)) {
+  // The reader gives only the configured buses, numbered as the dispatchers are.
+  drivers::io::CanDispatcher& dispatcher = dispatchers_[frame.bus];
+  switch (dispatcher.dispatch(frame)) {
     case drivers::io::DispatchOutcome::kRadarScan:
-      push(InputStream::kRadar, radar_queue_, dispatcher_.radar_scan(),
-           dispatcher_.radar_scan().time_ns);
+      push(InputStream::kRadar, radar_queue_, dispatcher.radar_scan(),
+           dispatcher.radar_scan().time_ns);
       break;
     case drivers::io::DispatchOutcome::kImuSample:
-      push(InputStream::kImu, imu_queue_, dispatcher_.imu_sample(),
-           dispatcher_.imu_sample().time_ns);
+      push(InputStream::kImu, imu_queue_, dispatcher.imu_sample(),
+           dispatcher.imu_sample().time_ns);
       break;
     case drivers::io::DispatchOutcome::kNothing:
       break;

@@ -18,6 +18,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/common/imu_sample.hpp"
 #include "core/common/lidar_scan.hpp"
@@ -96,7 +97,7 @@ class SensorReplay {
   std::unique_ptr<drivers::capture::CandumpReader> can_;
   Sink sink_;
   std::unique_ptr<drivers::velodyne::ScanAssembler> assembler_;
-  drivers::io::CanDispatcher dispatcher_;
+  std::vector<drivers::io::CanDispatcher> dispatchers_;  // by CanFrame::bus
   std::function<void(const core::RadarScan&)> on_radar_;
   std::function<void(const core::ImuSample&)> on_imu_;
   bool pcap_done_ = false;

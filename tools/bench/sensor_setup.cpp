@@ -17,7 +17,7 @@ SensorSetup sensor_setup_of(const sim::Scenario& s) {
   // As lrodom-sim writes it into lrodomd.yaml (`clock: free` unless the sensor has GPS).
   if (!s.lidar.gps) d.lidar.host_clock = drivers::velodyne::free_running_lidar_clock();
   d.lidar_data_port = s.lidar.data_destination.port;
-  d.can_interface = s.can_interface;
+  d.can_interfaces = {s.can_interface};
   d.radar.base_id = s.radar.config.base_id;
   d.radar.latency_ns = s.radar.config.frame_ready_delay_ns;
   d.imu.latency_ns = s.imu.frame_ready_delay_ns;

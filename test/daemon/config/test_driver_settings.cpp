@@ -1,5 +1,5 @@
 // The sensors section as the drivers take it: the simulator's file mapped field by field (the
-// values written in it), and a configuration the CAN path cannot read refused at start-up.
+// values written in it), and the CAN buses as the dispatchers and a candump log take them.
 
 #include "daemon/config/driver_settings.hpp"
 
@@ -17,7 +17,9 @@ TEST(DriverSettings, TheSimulatorsSensorsAsTheDriversTakeThem) {
   EXPECT_EQ(d.lidar.cut_azimuth_deg, 0.0);
   EXPECT_EQ(d.lidar_data_port, 2368);
   EXPECT_EQ(d.lidar_position_port, 8308);
-  EXPECT_EQ(d.can_interface, "can0");
+  EXPECT_EQ(d.can_interfaces, std::vector<std::string>{"can0"});
+  EXPECT_EQ(d.radar_bus, 0);
+  EXPECT_EQ(d.imu_bus, 0);
   EXPECT_EQ(d.radar.base_id, 0x400u);
   EXPECT_EQ(d.radar.latency_ns, 5'100'000);
   EXPECT_EQ(d.imu.latency_ns, 2'000'000);
@@ -26,19 +28,44 @@ TEST(DriverSettings, TheSimulatorsSensorsAsTheDriversTakeThem) {
   EXPECT_EQ(d.scan_wait_ns, 10'000'000);  // two periods at 200 Hz
 }
 
-TEST(DriverSettings, TheRadarAndTheImuMustShareOneBus) {
+TEST(DriverSettings, OneBusCarriesBothDecoders) {
+  const DriverSettings d =
+      driver_settings_of(parse_config(test::kSimulatorSensors, "test.yaml").sensors);
+  const std::vector<drivers::io::CanBusConfig> buses = can_bus_configs(d);
+  ASSERT_EQ(buses.size(), 1u);
+  EXPECT_EQ(buses[0].bus, 0);
+  ASSERT_TRUE(buses[0].radar.has_value());
+  EXPECT_EQ(buses[0].radar->base_id, 0x400u);
+  ASSERT_TRUE(buses[0].imu.has_value());
+  const std::vector<drivers::capture::CandumpBus> log = candump_buses(d);
+  ASSERT_EQ(log.size(), 1u);
+  EXPECT_EQ(log[0].interface, "can0");
+}
+
+TEST(DriverSettings, RadarAndImuOnTheirOwnBuses) {
   SensorsConfig sensors;
   sensors.can = {{"can0", 1'000'000}, {"can1", 500'000}};
-  sensors.radar.interface = "can0";
-  sensors.imu.interface = "can1";
-  try {
-    driver_settings_of(sensors);
-    FAIL() << "accepted";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("sensors.imu.interface: can1 is not allowed"),
-              std::string::npos)
-        << e.what();
-  }
+  sensors.radar.interface = "can1";
+  sensors.imu.interface = "can0";
+  const DriverSettings d = driver_settings_of(sensors);
+  // The radar's bus first, then the IMU's.
+  EXPECT_EQ(d.can_interfaces, (std::vector<std::string>{"can1", "can0"}));
+  EXPECT_EQ(d.radar_bus, 0);
+  EXPECT_EQ(d.imu_bus, 1);
+  const std::vector<drivers::io::CanBusConfig> buses = can_bus_configs(d);
+  ASSERT_EQ(buses.size(), 2u);
+  EXPECT_EQ(buses[0].bus, 0);
+  EXPECT_TRUE(buses[0].radar.has_value());
+  EXPECT_FALSE(buses[0].imu.has_value());
+  EXPECT_EQ(buses[1].bus, 1);
+  EXPECT_FALSE(buses[1].radar.has_value());
+  EXPECT_TRUE(buses[1].imu.has_value());
+  const std::vector<drivers::capture::CandumpBus> log = candump_buses(d);
+  ASSERT_EQ(log.size(), 2u);
+  EXPECT_EQ(log[0].interface, "can1");
+  EXPECT_EQ(log[0].bus, 0);
+  EXPECT_EQ(log[1].interface, "can0");
+  EXPECT_EQ(log[1].bus, 1);
 }
 
 }  // namespace

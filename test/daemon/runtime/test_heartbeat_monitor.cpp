@@ -1,12 +1,12 @@
 // HeartbeatMonitor against real threads whose loops beat, or do not, exactly when the test
 // says; the times of the checks are the test's own, so the outcome does not depend on timing.
-#include "daemon/runtime/heartbeat_monitor.hpp"
-
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <chrono>
 #include <thread>
+
+#include "daemon/runtime/heartbeat_monitor.hpp"
 
 namespace lrodom::daemon {
 namespace {

@@ -1,7 +1,8 @@
 // lrodomd's runtime, in process, on a simulated run: the threaded replay (driver threads, rings,
 // the core thread, the publisher thread) gives the same TUM bytes as the single-threaded replay
 // of lrodom-bench, run after run and with rings so small that every thread keeps waiting for
-// another; the core thread allocates nothing per scan after warm-up. Its own binary: it
+// another, and with the radar and the IMU on buses of their own; the core thread allocates
+// nothing per scan after warm-up. Its own binary: it
 // replaces the global operator new to count allocations per thread.
 
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 #include <unistd.h>
 
 #include "daemon/config/config_error.hpp"
@@ -42,11 +44,11 @@ std::string temp_path(const std::string& name) {
   return ::testing::TempDir() + "lrodom-" + name + "-" + std::to_string(::getpid()) + ".tum";
 }
 
-RuntimeSummary replay(const LrodomdConfig& config, const std::string& tum) {
+RuntimeSummary replay(const LrodomdConfig& config, const std::string& tum,
+                      const std::string& can_log = run().file("can.log")) {
   RuntimeHooks hooks;
   hooks.core_allocation_counter = &lrodom::test::thread_allocations;
-  Runtime runtime(config, ReplayInputs{run().file("lidar.pcap"), run().file("can.log"), 0.0},
-                  tum, hooks);
+  Runtime runtime(config, ReplayInputs{run().file("lidar.pcap"), can_log, 0.0}, tum, hooks);
   EXPECT_TRUE(runtime.start().empty());
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
   while (!runtime.replay_done() && std::chrono::steady_clock::now() < deadline) {
@@ -105,6 +107,54 @@ TEST(RuntimeReplay, TheSmallestRingsChangeNothing) {
   replay(config, path);
   EXPECT_EQ(read_file(path), bench_tum());
   std::remove(path.c_str());
+}
+
+// The run's log as two buses would have recorded it: the IMU's frames (ids below the radar's)
+// on can1, the radar's on can0, the same times and order.
+std::string split_can_log(std::uint32_t radar_base_id) {
+  const std::string path =
+      ::testing::TempDir() + "lrodom-two-buses-" + std::to_string(::getpid()) + ".log";
+  std::ifstream in(run().file("can.log"));
+  std::ofstream out(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    // "(1780300800.003984) can0 005#15F7C000"
+    const std::size_t name = line.find(" can0 ");
+    const std::size_t hash = line.find('#');
+    if (name != std::string::npos && hash != std::string::npos &&
+        std::stoul(line.substr(name + 6, hash - name - 6), nullptr, 16) < radar_base_id) {
+      line.replace(name, 6, " can1 ");
+    }
+    out << line << '\n';
+  }
+  return path;
+}
+
+TEST(RuntimeReplay, RadarAndImuOnTwoBusesGiveTheSameBytes) {
+  LrodomdConfig config = load_config(run().file("lrodomd.yaml"));
+  ASSERT_EQ(config.sensors.radar.interface, "can0");
+  const drivers::xsens::MtiCanIds& ids = config.sensors.imu.ids;
+  for (const std::uint32_t id : {ids.error, ids.sample_time, ids.group_counter, ids.status_word,
+                                 ids.quaternion, ids.rate_of_turn, ids.acceleration}) {
+    ASSERT_LT(id, config.sensors.radar.base_id);  // what split_can_log relies on
+  }
+  config.sensors.can.push_back({"can1", 1'000'000});
+  config.sensors.imu.interface = "can1";
+  const std::string log = split_can_log(config.sensors.radar.base_id);
+  const std::string path = temp_path("two-buses");
+  const RuntimeSummary s = replay(config, path, log);
+  EXPECT_EQ(read_file(path), bench_tum());
+  std::remove(path.c_str());
+  std::remove(log.c_str());
+  ASSERT_EQ(s.can.bus_count, 2u);
+  EXPECT_EQ(s.can_interfaces, (std::vector<std::string>{"can0", "can1"}));
+  EXPECT_GT(s.can.buses[0].dispatch.radar_frames, 0u);
+  EXPECT_EQ(s.can.buses[0].dispatch.imu_frames, 0u);
+  EXPECT_EQ(s.can.buses[0].dispatch.unclaimed_frames, 0u);
+  EXPECT_GT(s.can.buses[1].dispatch.imu_frames, 0u);
+  EXPECT_EQ(s.can.buses[1].dispatch.radar_frames, 0u);
+  EXPECT_EQ(s.can.buses[1].dispatch.unclaimed_frames, 0u);
+  EXPECT_EQ(s.can.frames_unknown_bus, 0u);
 }
 
 TEST(RuntimeReplay, RingsTooSmallForTheLookAheadAreAConfigurationError) {

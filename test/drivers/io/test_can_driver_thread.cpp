@@ -201,8 +201,8 @@ TEST(CanDriverThread, SocketCanReadPathThroughASocketpair) {
   driver.stop();
   ::close(fds[1]);
   const CanDriverStats s = driver.stats();
-  ASSERT_TRUE(s.source.socket.has_value());
-  EXPECT_EQ(s.source.socket->frames, stream.frames.size());
+  ASSERT_TRUE(s.source.sockets[0].has_value());
+  EXPECT_EQ(s.source.sockets[0]->frames, stream.frames.size());
   EXPECT_EQ(s.frames, stream.frames.size());
   core::RadarScan scan;
   ASSERT_TRUE(radar.try_pop(scan));

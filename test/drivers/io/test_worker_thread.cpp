@@ -1,7 +1,5 @@
 // WorkerThread: the name the kernel shows, the stop flag the loop sees, the heartbeat it
 // advances, and whether its loop has ended.
-#include "drivers/io/worker_thread.hpp"
-
 #include <gtest/gtest.h>
 #include <pthread.h>
 
@@ -10,6 +8,8 @@
 #include <chrono>
 #include <string>
 #include <thread>
+
+#include "drivers/io/worker_thread.hpp"
 
 namespace lrodom::drivers::io {
 namespace {

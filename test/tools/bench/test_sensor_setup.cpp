@@ -22,7 +22,7 @@ TEST(SensorSetup, ReadsWhatTheSimulatorWrites) {
       sensor_setup_of(daemon::load_config(run.file("lrodomd.yaml")).sensors);
   const SensorSetup direct = sensor_setup_of(*scenario);
   EXPECT_EQ(s.replay.drivers.lidar_data_port, scenario->lidar.data_destination.port);
-  EXPECT_EQ(s.replay.drivers.can_interface, scenario->can_interface);
+  EXPECT_EQ(s.replay.drivers.can_interfaces, std::vector<std::string>{scenario->can_interface});
   EXPECT_EQ(s.replay.drivers.radar.base_id, scenario->radar.config.base_id);
   EXPECT_EQ(s.replay.drivers.radar.latency_ns, scenario->radar.config.frame_ready_delay_ns);
   EXPECT_EQ(s.replay.drivers.imu.latency_ns, scenario->imu.frame_ready_delay_ns);
