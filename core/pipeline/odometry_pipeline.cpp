@@ -1,6 +1,7 @@
 #include "core/pipeline/odometry_pipeline.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <limits>
 #include <stdexcept>
 
@@ -8,6 +9,12 @@
 
 namespace lrodom::core {
 namespace {
+
+TimeNs nanoseconds_since(std::chrono::steady_clock::time_point start) noexcept {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() -
+                                                              start)
+      .count();
+}
 
 SelectorConfig selector_config(const PipelineConfig& c) {
   SelectorConfig s = c.selector;
@@ -106,10 +113,12 @@ void OdometryPipeline::feed_until(TimeNs t) noexcept {
       last_imu_fed_ns_ = imu_[imu_fed_].time_ns;
       ++imu_fed_;
     } else {
+      const auto start = std::chrono::steady_clock::now();
       const std::optional<VelocityPrior> prior =
           use_radar_prior_ ? filter_.radar_velocity_prior() : std::nullopt;
       next_radar->ego =
           estimator_.estimate(next_radar->scan, next_radar->split, prior ? &*prior : nullptr);
+      radar_ns_since_scan_ += nanoseconds_since(start);
       if (config_.method != OdometryMethod::kLidar) {
         filter_.add_radar_velocity(next_radar->scan.time_ns, next_radar->ego,
                                    {next_radar->scan.points.data(), next_radar->scan.count});
@@ -146,15 +155,28 @@ const LioOutput& OdometryPipeline::add_lidar(const LidarScan& scan) noexcept {
   ++stats_.scans;
   if (imu_size_ == 0 || imu_[imu_size_ - 1].time_ns < scan.end_ns) ++stats_.scans_ahead_of_imu;
   feed_until(scan.end_ns);
+  last_times_.radar_ns = radar_ns_since_scan_;
+  radar_ns_since_scan_ = 0;
+  const auto start = std::chrono::steady_clock::now();
+  select_input(scan);
+  last_times_.select_ns = nanoseconds_since(start);
+  const auto lio_start = std::chrono::steady_clock::now();
+  const LioOutput& out = filter_.process_scan(*input_);
+  last_times_.lio_ns = nanoseconds_since(lio_start);
+  return out;
+}
+
+void OdometryPipeline::select_input(const LidarScan& scan) noexcept {
   const RadarCycle* radar =
       config_.method == OdometryMethod::kLidar ? nullptr : radar_at(scan.end_ns);
   if (radar != nullptr && scan.end_ns - radar->scan.time_ns > config_.max_radar_age_ns) {
     radar = nullptr;
   }
+  last_scan_had_radar_ = radar != nullptr;
   if (radar == nullptr) {
     if (config_.method != OdometryMethod::kLidar) ++stats_.scans_without_radar;
     input_without_selector(scan, config_.method != OdometryMethod::kRadar);
-    return filter_.process_scan(*input_);
+    return;
   }
   const std::span<const ImuSample> imu{imu_.get(), imu_size_};
   const Eigen::Vector3d rate =
@@ -174,7 +196,6 @@ const LioOutput& OdometryPipeline::add_lidar(const LidarScan& scan) noexcept {
   }
   input_ = &selector_.select(scan, radar->scan, radar->ego, radar->split, motion,
                              {earlier_.data(), earlier});
-  return filter_.process_scan(*input_);
 }
 
 }  // namespace lrodom::core

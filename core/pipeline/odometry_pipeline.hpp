@@ -68,6 +68,16 @@ struct PipelineConfig {
   bool radar_velocity_prior = true;
 };
 
+// Where one scan's time went, on the core's thread (steady clock), for the per-stage latencies
+// a user sees: the radar cycles' ego-velocity estimates made since the previous scan (each is
+// estimated once the filter reaches its time: normally two per scan), the selector, and the
+// filter's update.
+struct StageTimes {
+  TimeNs radar_ns = 0;
+  TimeNs select_ns = 0;
+  TimeNs lio_ns = 0;
+};
+
 struct PipelineStats {
   std::uint64_t scans = 0;
   std::uint64_t radar_cycles = 0;
@@ -108,6 +118,10 @@ class OdometryPipeline {
   const LioFilter& filter() const noexcept { return filter_; }
   const FusionInput& last_input() const noexcept { return *input_; }
   const PipelineStats& stats() const noexcept { return stats_; }
+  // The last add_lidar's; valid until the next.
+  const StageTimes& last_times() const noexcept { return last_times_; }
+  // Whether the last scan had a radar cycle (recent enough) to select with; false in kLidar.
+  bool last_scan_had_radar() const noexcept { return last_scan_had_radar_; }
 
  private:
   struct RadarCycle {
@@ -116,6 +130,8 @@ class OdometryPipeline {
     RadarSplit split;
     bool fed = false;  // estimated (with the filter's prior) and its velocity given to the filter
   };
+  // input_ for this scan: the selector's, with the newest recent radar cycle, or without it.
+  void select_input(const LidarScan& scan) noexcept;
   // Feeds the filter, in time order, the IMU samples and radar velocities up to t.
   void feed_until(TimeNs t) noexcept;
   // The newest radar cycle measured at or before t, or null.
@@ -146,6 +162,9 @@ class OdometryPipeline {
   std::array<EarlierRadarCycle, InputSelector::kMaxEarlierCycles> earlier_{};
 
   PipelineStats stats_;
+  TimeNs radar_ns_since_scan_ = 0;
+  StageTimes last_times_;
+  bool last_scan_had_radar_ = false;
 };
 
 }  // namespace lrodom::core

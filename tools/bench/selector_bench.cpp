@@ -1,17 +1,16 @@
 #include "tools/bench/selector_bench.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <deque>
 #include <limits>
+#include <map>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
-#include "core/fusion/body_motion.hpp"
-#include "core/fusion/input_selector.hpp"
-#include "core/radar/ego_velocity.hpp"
+#include "core/pipeline/odometry_pipeline.hpp"
 #include "tools/bench/bench_report.hpp"
 #include "tools/bench/sensor_replay.hpp"
 #include "tools/bench/sensor_setup.hpp"
@@ -28,24 +27,12 @@ constexpr double kDegradedFraction = 0.30;
 // to hold them, and the clock mapping's few milliseconds of a walking pace.
 constexpr float kBoxMargin = 0.05f;
 
-double elapsed_ms(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since)
-      .count();
-}
-
 void count(Counts& c, bool truth, bool predicted) {
   if (truth && predicted) ++c.true_positive;
   if (!truth && predicted) ++c.false_positive;
   if (truth && !predicted) ++c.false_negative;
   if (!truth && !predicted) ++c.true_negative;
 }
-
-struct Estimated {
-  core::RadarScan scan;
-  core::EgoVelocity ego;
-  core::RadarSplit split;
-  double ms = 0.0;
-};
 
 // Where the LiDAR is at any instant of one scan: the exact poses at its first and last firing,
 // interpolated between (the scan lasts 0.1 s; the vehicle's acceleration leaves micrometres).
@@ -176,43 +163,41 @@ SelectorFigures evaluate_selector(const sim::Scenario& s, const std::string& dir
 
   const SensorSetup setup = sensor_setup_of(s);
   SensorReplay replay(dir + "/lidar.pcap", dir + "/can.log", setup.replay);
+  // The daemon's pipeline, whole: its radar-cycle history, its ego-velocity (with the filter's
+  // prior), the motion the selector is given; graded here on the selector's output.
+  core::PipelineConfig pipeline_config;
+  pipeline_config.selector = selector_config;
+  const auto pipeline = std::make_unique<core::OdometryPipeline>(
+      pipeline_config, setup.body_from_lidar, setup.body_from_radar);
+  std::map<core::TimeNs, std::uint32_t> cycle_at;  // radar cycles by time, for their labels
+  replay.on_radar([&](const core::RadarScan& r) {
+    cycle_at[r.time_ns] = r.cycle_count;
+    pipeline->add_radar(r);
+  });
+  replay.on_imu([&](const core::ImuSample& imu) { pipeline->add_imu(imu); });
 
-  core::EgoVelocityEstimator estimator{core::EgoVelocityConfig{}};
-  const Eigen::Isometry3d& body_from_radar = s.radar.config.radar_in_body;
-  core::InputSelector selector(selector_config, s.lidar.body_from_lidar, body_from_radar);
-
-  std::deque<Estimated> estimated;
-  std::optional<std::uint32_t> last_cycle;
+  std::optional<core::TimeNs> last_graded_cycle;
   double squared_error = 0.0;
   std::vector<double> times_ms;
-  std::vector<core::ImuSample> imu;
-  std::vector<core::EarlierRadarCycle> earlier;
   std::vector<std::uint8_t> removed;
   std::size_t label_row = 0;
   const RadarView radar_view(s);
 
   while (const core::LidarScan* scan = replay.next()) {
-    for (const core::RadarScan& r : replay.radar_scans()) {
-      if (last_cycle && r.cycle_count <= *last_cycle) continue;
-      last_cycle = r.cycle_count;
-      Estimated& e = estimated.emplace_back();
-      e.scan = r;
-      const auto start = std::chrono::steady_clock::now();
-      e.ego = estimator.estimate(e.scan, e.split);
-      e.ms = elapsed_ms(start);
-      if (estimated.size() > core::InputSelector::kMaxEarlierCycles + 1) estimated.pop_front();
+    if (scan->partial) continue;
+    pipeline->add_lidar(*scan);
+    if (!pipeline->last_scan_had_radar()) continue;
+    const core::FusionInput& out = pipeline->last_input();
+    // The ego-velocity of each cycle a scan used, once.
+    if (out.radar_time_ns != last_graded_cycle) {
+      last_graded_cycle = out.radar_time_ns;
       ++f.radar_cycles;
-      if (e.ego.valid() && r.cycle_count < true_velocity.size()) {
+      const auto cycle = cycle_at.find(out.radar_time_ns);
+      if (out.ego.valid() && cycle != cycle_at.end() && cycle->second < true_velocity.size()) {
         ++f.ego_valid;
-        squared_error += (e.ego.velocity - true_velocity[r.cycle_count]).squaredNorm();
+        squared_error += (out.ego.velocity - true_velocity[cycle->second]).squaredNorm();
       }
     }
-    // The newest radar cycle measured before the scan's end.
-    const Estimated* radar = nullptr;
-    for (const Estimated& e : estimated) {
-      if (e.scan.time_ns <= scan->end_ns) radar = &e;
-    }
-    if (radar == nullptr || scan->partial) continue;
 
     // The scans are on the host base (the LiDAR's free-running clock mapped onto it), which in a
     // simulated run is the true time base, to the mapping's error (the network's least delay).
@@ -222,26 +207,8 @@ SelectorFigures evaluate_selector(const sim::Scenario& s, const std::string& dir
         scan_labels.integer(*label, "deleted_rays") != 0) {
       continue;
     }
-
-    imu.assign(replay.imu_samples().begin(), replay.imu_samples().end());
-    const Eigen::Vector3d rate = core::angular_rate_at(imu, radar->scan.time_ns);
-    const Eigen::Vector3d body_velocity =
-        radar->ego.valid()
-            ? core::body_velocity_from_radar(radar->ego.velocity, body_from_radar, rate)
-            : Eigen::Vector3d::Zero();
-    const Eigen::Isometry3d motion =
-        core::body_motion_between(imu, radar->scan.time_ns, scan->end_ns, body_velocity);
-    earlier.clear();
-    for (const Estimated& e : estimated) {
-      if (e.scan.time_ns >= radar->scan.time_ns || !e.ego.valid()) continue;
-      earlier.push_back(
-          {&e.scan, &e.ego, &e.split,
-           core::body_motion_between(imu, e.scan.time_ns, scan->end_ns, body_velocity)});
-    }
-    const auto start = std::chrono::steady_clock::now();
-    const core::FusionInput& out =
-        selector.select(*scan, radar->scan, radar->ego, radar->split, motion, earlier);
-    times_ms.push_back(radar->ms + elapsed_ms(start));
+    const core::StageTimes& stages = pipeline->last_times();
+    times_ms.push_back(1e-6 * static_cast<double>(stages.radar_ns + stages.select_ns));
     ++f.scans;
 
     const bool degraded_truth = scan_labels.integer(*label, "degraded") != 0;
@@ -315,7 +282,8 @@ void print_text(const SelectorFigures& f, core::SelectorMode mode) {
       f.scenario.c_str(), static_cast<unsigned long long>(f.seed),
       f.reused_run ? "cached" : "fresh", mode_name(mode), f.scans, f.scans_lidar, f.scans_radar,
       f.scans_hybrid);
-  std::printf("ego-velocity: %zu of %zu radar cycles valid, RMSE %.4f m/s\n", f.ego_valid,
+  std::printf("ego-velocity: %zu of the %zu radar cycles the scans used valid, RMSE %.4f m/s\n",
+              f.ego_valid,
               f.radar_cycles, f.ego_velocity_rmse);
   const Counts& d = f.degeneracy;
   std::printf(

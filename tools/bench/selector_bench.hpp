@@ -1,8 +1,10 @@
 #pragma once
-// `lrodom-bench selector`: the radar preprocessing and the input selector run over a simulated
-// run's captures, decoded by the project's drivers, and graded against the simulator's labels.
+// `lrodom-bench selector`: the radar preprocessing and the input selector over a simulated run's
+// captures, decoded by the project's drivers, run as the daemon runs them (the whole
+// OdometryPipeline: its radar-cycle history, the ego-velocity with the filter's prior, the motion
+// it gives the selector), and graded against the simulator's labels.
 //
-// Per radar cycle: the ego-velocity estimate against the true radar velocity
+// Per radar cycle a scan used: the ego-velocity estimate against the true radar velocity
 // (labels/radar_cycles.csv, by the header's cycle count).
 // Per LiDAR scan, with the newest radar cycle measured before the scan's end (and the earlier
 // cycles of the selector's dynamic memory):
@@ -16,7 +18,8 @@
 //   points inside the radar's field of view that were removed: the radar cannot report what it
 //   does not see, and the LiDAR sees all round (the share over all dynamic points is printed
 //   too). The static points removed, of all static points, are the wrongly removed share;
-// - time: the ego-velocity estimate of the cycle used plus select(), on one thread.
+// - time: the ego-velocity estimates made since the previous scan plus the selection (the
+//   pipeline's StageTimes), on one thread.
 // Scans are matched to their labels by time (a label's span holding the scan's middle); partial
 // scans, deleted ones and those without a radar cycle before them are left out.
 
@@ -53,7 +56,7 @@ struct SelectorFigures {
   bool reused_run = false;
   std::size_t scans = 0;  // LiDAR scans evaluated
   std::size_t scans_lidar = 0, scans_radar = 0, scans_hybrid = 0;
-  std::size_t radar_cycles = 0, ego_valid = 0;
+  std::size_t radar_cycles = 0, ego_valid = 0;  // the cycles the scans used
   double ego_velocity_rmse = 0.0;  // m/s, over the valid estimates, 3-D
   Counts degeneracy;
   Counts sectors;                                       // sector mode only
