@@ -144,7 +144,7 @@ std::optional<eval::EvalFigures> grade(const std::string& truth_path,
 LioFigures evaluate_lio(const sim::Scenario& s, const std::string& dir,
                         const core::PipelineConfig& config, const std::string& tum_out,
                         const AllocationCounter& allocations, const std::string& scans_csv) {
-  const SensorSetup setup = sensor_setup_of(s);
+  const SensorSetup setup = sensor_setup_of_run(dir);
   eval::Trajectory estimate;
   ScanLog log(scans_csv);
   LioFigures f = replay_lio(

@@ -161,7 +161,7 @@ SelectorFigures evaluate_selector(const sim::Scenario& s, const std::string& dir
                         cycle_labels.number(i, "radar_vz")};
   }
 
-  const SensorSetup setup = sensor_setup_of(s);
+  const SensorSetup setup = sensor_setup_of_run(dir);
   SensorReplay replay(dir + "/lidar.pcap", dir + "/can.log", setup.replay);
   // The daemon's pipeline, whole: its radar-cycle history, its ego-velocity (with the filter's
   // prior), the motion the selector is given; graded here on the selector's output.

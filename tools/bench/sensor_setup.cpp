@@ -1,5 +1,7 @@
 #include "tools/bench/sensor_setup.hpp"
 
+#include "daemon/config/lrodomd_config.hpp"
+
 namespace lrodom::bench {
 
 SensorSetup sensor_setup_of(const daemon::SensorsConfig& sensors) {
@@ -10,28 +12,8 @@ SensorSetup sensor_setup_of(const daemon::SensorsConfig& sensors) {
   return out;
 }
 
-SensorSetup sensor_setup_of(const sim::Scenario& s) {
-  SensorSetup out;
-  daemon::DriverSettings& d = out.replay.drivers;
-  d.lidar.model = core::LidarModel::kVlp16;
-  // As lrodom-sim writes it into lrodomd.yaml (`clock: free` unless the sensor has GPS).
-  if (!s.lidar.gps) d.lidar.host_clock = drivers::velodyne::free_running_lidar_clock();
-  d.lidar_data_port = s.lidar.data_destination.port;
-  d.can_interfaces = {s.can_interface};
-  d.radar.base_id = s.radar.config.base_id;
-  d.radar.latency_ns = s.radar.config.frame_ready_delay_ns;
-  d.imu.latency_ns = s.imu.frame_ready_delay_ns;
-  d.scan_wait_ns = daemon::scan_wait_for(s.imu.config.rate_hz);
-  drivers::xsens::MtiCanIds& ids = d.imu.ids;
-  ids.sample_time = s.imu.sample_time_id;
-  ids.group_counter = s.imu.group_counter_id;
-  ids.status_word = s.imu.status_word_id;
-  ids.quaternion = s.imu.quaternion_id;
-  ids.rate_of_turn = s.imu.rate_of_turn_id;
-  ids.acceleration = s.imu.acceleration_id;
-  out.body_from_lidar = s.lidar.body_from_lidar;
-  out.body_from_radar = s.radar.config.radar_in_body;
-  return out;
+SensorSetup sensor_setup_of_run(const std::string& dir) {
+  return sensor_setup_of(daemon::load_config(dir + "/lrodomd.yaml").sensors);
 }
 
 }  // namespace lrodom::bench

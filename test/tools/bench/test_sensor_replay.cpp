@@ -27,8 +27,8 @@ struct Replayed {
   std::size_t imu = 0, radar = 0, whole_scans = 0, partial_scans = 0;
 };
 
-Replayed replay_all(const sim::Scenario& s, const sim::test::RunDir& run) {
-  SensorReplay replay(run.file("lidar.pcap"), run.file("can.log"), sensor_setup_of(s).replay);
+Replayed replay_all(const sim::test::RunDir& run) {
+  SensorReplay replay(run.file("lidar.pcap"), run.file("can.log"), sensor_setup_of_run(run.path()).replay);
   Replayed r;
   replay.on_imu([&](const core::ImuSample& i) {
     r.order.emplace_back(i.time_ns, InputStream::kImu);
@@ -73,7 +73,7 @@ void expect_merger_order(const std::vector<Handed>& order) {
 TEST(SensorReplay, HandsOnEverythingTheSimulatorWroteInTimeOrder) {
   const auto s = sim::load_scenario("carpark", {.seed = 3, .duration_s = 8.0});
   const sim::test::RunDir run(*s);
-  const Replayed r = replay_all(*s, run);
+  const Replayed r = replay_all(run);
   EXPECT_EQ(r.imu, run.summary().can.imu_samples);
   EXPECT_EQ(r.radar, run.summary().can.radar_cycles);
   // The simulator counts the revolutions it swept; the first and the last are cut by the run's
@@ -88,7 +88,7 @@ TEST(SensorReplay, ASilentLidarHoldsNothingBack) {
   auto s = sim::load_scenario("carpark", {.seed = 3, .duration_s = 8.0});
   s->lidar.deleted.push_back({s->start_ns + 2 * core::kNsPerSec, s->start_ns + 6 * core::kNsPerSec});
   const sim::test::RunDir run(*s);
-  const Replayed r = replay_all(*s, run);
+  const Replayed r = replay_all(run);
   EXPECT_EQ(r.imu, run.summary().can.imu_samples);
   EXPECT_EQ(r.radar, run.summary().can.radar_cycles);
   expect_merger_order(r.order);

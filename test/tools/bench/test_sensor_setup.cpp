@@ -6,7 +6,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "daemon/config/lrodomd_config.hpp"
 #include "test/tools/sim/runner/check_scenario.hpp"
 #include "tools/bench/sensor_setup.hpp"
 
@@ -18,9 +17,7 @@ using sim::test::RunDir;
 TEST(SensorSetup, ReadsWhatTheSimulatorWrites) {
   const auto scenario = sim::test::make_check_scenario(3);
   const RunDir run(*scenario);
-  const SensorSetup s =
-      sensor_setup_of(daemon::load_config(run.file("lrodomd.yaml")).sensors);
-  const SensorSetup direct = sensor_setup_of(*scenario);
+  const SensorSetup s = sensor_setup_of_run(run.path());
   EXPECT_EQ(s.replay.drivers.lidar_data_port, scenario->lidar.data_destination.port);
   EXPECT_EQ(s.replay.drivers.can_interfaces, std::vector<std::string>{scenario->can_interface});
   EXPECT_EQ(s.replay.drivers.radar.base_id, scenario->radar.config.base_id);
@@ -28,7 +25,8 @@ TEST(SensorSetup, ReadsWhatTheSimulatorWrites) {
   EXPECT_EQ(s.replay.drivers.imu.latency_ns, scenario->imu.frame_ready_delay_ns);
   EXPECT_EQ(s.replay.drivers.imu.ids.acceleration, scenario->imu.acceleration_id);
   EXPECT_EQ(s.replay.drivers.imu.ids.sample_time, scenario->imu.sample_time_id);
-  EXPECT_EQ(s.replay.drivers.lidar.model, direct.replay.drivers.lidar.model);
+  EXPECT_EQ(s.replay.drivers.lidar.model, core::LidarModel::kVlp16);  // the simulator's LiDAR
+  EXPECT_EQ(s.replay.drivers.lidar.host_clock.has_value(), !scenario->lidar.gps);
   EXPECT_TRUE(s.body_from_lidar.isApprox(scenario->lidar.body_from_lidar, 1e-8));
   EXPECT_TRUE(s.body_from_radar.isApprox(scenario->radar.config.radar_in_body, 1e-8));
 }
