@@ -273,43 +273,10 @@ SocketCanSource::SocketCanSource(int fd, SocketCanSourceConfig config, CanSocket
       backoff_(make_backoff(config_)),
       scratch_(std::make_unique<Scratch>()) {}
 
-SocketCanSource::SocketCanSource(SocketCanSource&& other) noexcept
-    : fd_(std::exchange(other.fd_, -1)),
-      config_(std::move(other.config_)),
-      opener_(std::move(other.opener_)),
-      info_(other.info_),
-      counters_(other.counters_),
-      backoff_(other.backoff_),
-      next_reopen_ns_(other.next_reopen_ns_),
-      down_error_(other.down_error_),
-      kernel_dropped_seen_(other.kernel_dropped_seen_),
-      last_reopen_failure_(other.last_reopen_failure_),
-      scratch_(std::move(other.scratch_)) {}
-
-SocketCanSource& SocketCanSource::operator=(SocketCanSource&& other) noexcept {
-  if (this != &other) {
-    close_socket();
-    fd_ = std::exchange(other.fd_, -1);
-    config_ = std::move(other.config_);
-    opener_ = std::move(other.opener_);
-    info_ = other.info_;
-    counters_ = other.counters_;
-    backoff_ = other.backoff_;
-    next_reopen_ns_ = other.next_reopen_ns_;
-    down_error_ = other.down_error_;
-    kernel_dropped_seen_ = other.kernel_dropped_seen_;
-    last_reopen_failure_ = other.last_reopen_failure_;
-    scratch_ = std::move(other.scratch_);
-  }
-  return *this;
-}
-
-SocketCanSource::~SocketCanSource() { close_socket(); }
-
-void SocketCanSource::close_socket() noexcept {
-  if (fd_ >= 0) ::close(fd_);
-  fd_ = -1;
-}
+// Here, where Scratch is complete.
+SocketCanSource::SocketCanSource(SocketCanSource&& other) noexcept = default;
+SocketCanSource& SocketCanSource::operator=(SocketCanSource&& other) noexcept = default;
+SocketCanSource::~SocketCanSource() = default;
 
 CanReceiveResult SocketCanSource::receive_batch(std::span<can::CanFrame> out,
                                                 int timeout_ms) noexcept {
@@ -317,7 +284,7 @@ CanReceiveResult SocketCanSource::receive_batch(std::span<can::CanFrame> out,
   if (out.empty()) return {};
 
   int wait_ms = timeout_ms;
-  if (fd_ < 0) {
+  if (!fd_.valid()) {
     const core::TimeNs deadline_ns =
         timeout_ms < 0 ? kForever : clock_now(CLOCK_MONOTONIC) + timeout_ms * core::kNsPerMs;
     const CanReceiveResult reopened = wait_for_interface(deadline_ns);
@@ -329,7 +296,7 @@ CanReceiveResult SocketCanSource::receive_batch(std::span<can::CanFrame> out,
     }
   }
 
-  pollfd waiter{fd_, POLLIN, 0};
+  pollfd waiter{fd_.get(), POLLIN, 0};
   const int ready = ::poll(&waiter, 1, wait_ms);
   if (ready == 0) {
     ++counters_.timeouts;
@@ -367,7 +334,7 @@ bool SocketCanSource::try_reopen() noexcept {
   ++counters_.reopen_attempts;
   CanSocketAttempt attempt = opener_ ? opener_() : open_can_socket(config_);
   if (attempt.failed_step == CanOpenStep::kNone && attempt.fd >= 0) {
-    fd_ = attempt.fd;
+    fd_.reset(attempt.fd);
     info_ = attempt.info;
     ++counters_.reopens;
     backoff_.reset();
@@ -394,7 +361,7 @@ CanReceiveResult SocketCanSource::go_down(int error_number) noexcept {
       ++counters_.closed_on_enxio;
       break;
   }
-  close_socket();
+  fd_.reset();
   down_error_ = error_number;
   next_reopen_ns_ = clock_now(CLOCK_MONOTONIC) + backoff_.next_delay_ns();
   return {CanReceiveStatus::kInterfaceDown, 0, error_number};
@@ -417,7 +384,7 @@ CanReceiveResult SocketCanSource::read_frames(std::span<can::CanFrame> out) noex
   // MSG_DONTWAIT: take what is queued now. Blocking here would wait for all `wanted` frames, and
   // recvmmsg's own timeout is only checked after each frame arrives.
   const int received =
-      ::recvmmsg(fd_, s.headers.data(), static_cast<unsigned int>(wanted), MSG_DONTWAIT, nullptr);
+      ::recvmmsg(fd_.get(), s.headers.data(), static_cast<unsigned int>(wanted), MSG_DONTWAIT, nullptr);
   if (received < 0) {
     const int error_number = errno;
     if (error_number == EAGAIN) {

@@ -36,6 +36,7 @@
 #include "core/common/time.hpp"
 #include "drivers/can/can_error.hpp"
 #include "drivers/can/can_frame.hpp"
+#include "drivers/io/owned_fd.hpp"
 #include "drivers/io/reopen_backoff.hpp"
 
 namespace lrodom::drivers::io {
@@ -196,8 +197,8 @@ class SocketCanSource {
   // calls aside), and a caller that loops until a stop flag is set sees the flag in time.
   CanReceiveResult receive_batch(std::span<can::CanFrame> out, int timeout_ms) noexcept;
 
-  int fd() const noexcept { return fd_; }  // -1 while the interface is down
-  bool interface_down() const noexcept { return fd_ < 0; }
+  int fd() const noexcept { return fd_.get(); }  // -1 while the interface is down
+  bool interface_down() const noexcept { return !fd_.valid(); }
   const SocketCanInfo& info() const noexcept { return info_; }
   const SocketCanSourceConfig& config() const noexcept { return config_; }
   const SocketCanCounters& counters() const noexcept { return counters_; }
@@ -210,7 +211,6 @@ class SocketCanSource {
 
   SocketCanSource(int fd, SocketCanSourceConfig config, CanSocketOpener opener,
                   const SocketCanInfo& info);
-  void close_socket() noexcept;
   CanReceiveResult go_down(int error_number) noexcept;
   bool try_reopen() noexcept;
   CanReceiveResult wait_for_interface(core::TimeNs deadline_ns) noexcept;
@@ -218,7 +218,7 @@ class SocketCanSource {
   bool convert(std::size_t message, can::CanFrame& frame) noexcept;
   CanReceiveResult fail(int error_number) noexcept;
 
-  int fd_ = -1;
+  OwnedFd fd_;
   SocketCanSourceConfig config_;
   CanSocketOpener opener_;
   SocketCanInfo info_;

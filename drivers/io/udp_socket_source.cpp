@@ -165,33 +165,17 @@ UdpSocketSource::UdpSocketSource(int fd) : UdpSocketSource(fd, read_info(fd)) {}
 UdpSocketSource::UdpSocketSource(int fd, const UdpSocketInfo& info)
     : fd_(fd), info_(info), scratch_(std::make_unique<Scratch>()) {}
 
-UdpSocketSource::UdpSocketSource(UdpSocketSource&& other) noexcept
-    : fd_(std::exchange(other.fd_, -1)),
-      info_(other.info_),
-      counters_(other.counters_),
-      scratch_(std::move(other.scratch_)) {}
-
-UdpSocketSource& UdpSocketSource::operator=(UdpSocketSource&& other) noexcept {
-  if (this != &other) {
-    if (fd_ >= 0) ::close(fd_);
-    fd_ = std::exchange(other.fd_, -1);
-    info_ = other.info_;
-    counters_ = other.counters_;
-    scratch_ = std::move(other.scratch_);
-  }
-  return *this;
-}
-
-UdpSocketSource::~UdpSocketSource() {
-  if (fd_ >= 0) ::close(fd_);
-}
+// Here, where Scratch is complete.
+UdpSocketSource::UdpSocketSource(UdpSocketSource&& other) noexcept = default;
+UdpSocketSource& UdpSocketSource::operator=(UdpSocketSource&& other) noexcept = default;
+UdpSocketSource::~UdpSocketSource() = default;
 
 ReceiveResult UdpSocketSource::receive_batch(std::span<ReceivedDatagram> out,
                                              int timeout_ms) noexcept {
   if (!scratch_) return fail(EBADF);  // moved from
   if (out.empty()) return {};
 
-  pollfd waiter{fd_, POLLIN, 0};
+  pollfd waiter{fd_.get(), POLLIN, 0};
   const int ready = ::poll(&waiter, 1, timeout_ms);
   if (ready == 0) {
     ++counters_.timeouts;
@@ -221,7 +205,7 @@ ReceiveResult UdpSocketSource::receive_batch(std::span<ReceivedDatagram> out,
   // MSG_DONTWAIT: take what is queued now. Blocking here would wait for all `wanted` datagrams,
   // and recvmmsg's own timeout is only checked after each datagram arrives.
   const int received =
-      ::recvmmsg(fd_, s.headers.data(), static_cast<unsigned int>(wanted), MSG_DONTWAIT, nullptr);
+      ::recvmmsg(fd_.get(), s.headers.data(), static_cast<unsigned int>(wanted), MSG_DONTWAIT, nullptr);
   if (received < 0) {
     const int error_number = errno;
     if (error_number == EAGAIN) {  // e.g. a datagram with a bad checksum, dropped after poll

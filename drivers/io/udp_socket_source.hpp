@@ -16,6 +16,7 @@
 #include <string_view>
 
 #include "core/common/time.hpp"
+#include "drivers/io/owned_fd.hpp"
 
 namespace lrodom::drivers::io {
 
@@ -128,7 +129,7 @@ class UdpSocketSource {
   // loops until a stop flag is set thus sees the flag within about timeout_ms.
   ReceiveResult receive_batch(std::span<ReceivedDatagram> out, int timeout_ms) noexcept;
 
-  int fd() const noexcept { return fd_; }  // for a caller that polls several sources
+  int fd() const noexcept { return fd_.get(); }  // for a caller that polls several sources
   const UdpSocketInfo& info() const noexcept { return info_; }
   const UdpSourceCounters& counters() const noexcept { return counters_; }
 
@@ -138,7 +139,7 @@ class UdpSocketSource {
   UdpSocketSource(int fd, const UdpSocketInfo& info);
   ReceiveResult fail(int error_number) noexcept;
 
-  int fd_ = -1;
+  OwnedFd fd_;
   UdpSocketInfo info_;
   UdpSourceCounters counters_;
   std::unique_ptr<Scratch> scratch_;

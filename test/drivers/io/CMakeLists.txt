@@ -6,7 +6,8 @@ add_executable(test_drivers_io
   test_can_dispatcher.cpp
   test_can_driver_thread.cpp
   test_worker_thread.cpp
-  test_socketcan_frame_source.cpp)
+  test_socketcan_frame_source.cpp
+  test_owned_fd.cpp)
 target_link_libraries(test_drivers_io PRIVATE lrodom_drivers_io lrodom_drivers_capture
                                               GTest::gtest_main Threads::Threads)
 lrodom_target_warnings(test_drivers_io)
