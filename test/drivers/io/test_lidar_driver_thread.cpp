@@ -11,6 +11,8 @@
 #include <thread>
 #include <vector>
 
+#include <unistd.h>
+
 #include "drivers/capture/pcap_udp_reader.hpp"
 #include "drivers/io/lidar_driver_thread.hpp"
 #include "test/drivers/io/udp_test_support.hpp"
@@ -308,6 +310,31 @@ TEST(LidarDriverThread, ThreadIsNamedAndPositionPacketsAreCounted) {
   driver->stop();
   EXPECT_EQ(driver->stats().last_pps_status, 0);  // the capture's sensor had no PPS
   EXPECT_EQ(driver->stats().position_malformed, 0u);
+}
+
+// A descriptor that is readable but no socket (a pipe with a byte in it) fails every receive
+// at once, for ever: each read must wait out its timeout rather than hand the thread straight
+// back to spin, and count the failure.
+TEST(UdpLidarSource, PersistentReceiveErrorWaitsOutTheTimeoutAndIsCounted) {
+  int pipe_fds[2];
+  ASSERT_EQ(::pipe(pipe_fds), 0);
+  ASSERT_EQ(::write(pipe_fds[1], "x", 1), 1);
+  UdpLidarSource source{UdpSocketSource(pipe_fds[0]), std::nullopt};
+  std::array<ReceivedDatagram, 4> out{};
+  std::array<LidarPort, 4> ports{};
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < 3; ++i) {
+    const LidarSourceRead r = source.read(out, ports, 100);
+    EXPECT_EQ(r.status, LidarSourceStatus::kIdle);
+    EXPECT_EQ(r.count, 0);
+  }
+  // Waiting can only make it later, never earlier: three timeouts at the least.
+  EXPECT_GE(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(300));
+  LidarSourceCounters counters;
+  source.copy_counters(counters);
+  EXPECT_EQ(counters.wait_errors, 3u);
+  EXPECT_EQ(counters.data_socket.errors_bad_socket, 3u);  // ENOTSOCK
+  ::close(pipe_fds[1]);
 }
 
 TEST(LidarDriverThread, BindFailureIsReportedWithTheEndpoint) {
