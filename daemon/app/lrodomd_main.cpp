@@ -1,7 +1,7 @@
 // lrodomd: the odometry daemon. Start-up order (DESIGN.md): configuration and logger, every ring
 // and buffer preallocated, mlockall, the threads; then this thread supervises: it waits for
-// SIGINT or SIGTERM (or a replay's end), watches every thread's heartbeat, reports counters of
-// trouble at a limited rate, and shuts the threads down in order.
+// SIGINT or SIGTERM (or a replay's end), watches every thread's heartbeat and every sensor's
+// deliveries, reports counters of trouble at a limited rate, and shuts the threads down in order.
 
 #include <signal.h>
 #include <sys/resource.h>
@@ -25,6 +25,7 @@
 #include "daemon/config/lrodomd_config.hpp"
 #include "daemon/runtime/heartbeat_monitor.hpp"
 #include "daemon/runtime/runtime.hpp"
+#include "daemon/runtime/sensor_watch.hpp"
 #include "daemon/runtime/thread_setup.hpp"
 #include "drivers/capture/candump_reader.hpp"
 #include "drivers/io/can_frame_source.hpp"
@@ -58,6 +59,13 @@ void report(const RuntimeSummary& s, double wall_s, double cpu_s) {
                c.scan_ms_p50, c.scan_ms_p99, c.scan_ms_max, c.overruns);
   spdlog::info("CPU: {:.2f} s over {:.1f} s running, {:.1f} % of one core (every thread)", cpu_s,
                wall_s, wall_s > 0.0 ? 100.0 * cpu_s / wall_s : 0.0);
+}
+
+SensorCounts sensor_counts(const RuntimeSummary& s) {
+  SensorCounts c;
+  c.delivered = {s.lidar.assembler.data_packets, s.can.radar_scans, s.can.imu_samples};
+  c.ended = {s.lidar.finished, s.can.finished, s.can.finished};
+  return c;
 }
 
 void report(const HeartbeatChange& c) {
@@ -136,6 +144,9 @@ int run(const CommandLine& cl) {
 
   HeartbeatMonitor heartbeats(std::chrono::nanoseconds(config.runtime.stall_after_ns));
   for (const drivers::io::WorkerThread* w : runtime->workers()) heartbeats.watch(*w, started);
+  // At full speed a replay's streams run at the core's pace: silence means nothing there.
+  const bool watch_sensors = !cl.replay || cl.replay->rate > 0.0;
+  SensorWatch sensors(config.sensors, started);
   CounterLog counters;
   auto next_counters = started;
   for (;;) {
@@ -148,8 +159,18 @@ int run(const CommandLine& cl) {
     if (cl.replay && runtime->replay_done()) break;
     const auto now = std::chrono::steady_clock::now();
     for (const HeartbeatChange& c : heartbeats.check(now)) report(c);
+    const RuntimeSummary summary = runtime->summary();
+    if (watch_sensors) {
+      for (const SensorChange& c : sensors.check(sensor_counts(summary), now)) {
+        if (c.silent) {
+          spdlog::warn("{}", describe(c));
+        } else {
+          spdlog::info("{}", describe(c));
+        }
+      }
+    }
     if (now >= next_counters) {
-      for_each_trouble_counter(runtime->summary(), [&](std::string_view what, std::uint64_t n) {
+      for_each_trouble_counter(summary, [&](std::string_view what, std::uint64_t n) {
         counters.update(what, n, now);
       });
       next_counters = now + kCounterPeriod;

@@ -3,6 +3,7 @@
 add_library(lrodom_daemon_runtime STATIC
   thread_setup.cpp
   heartbeat_monitor.cpp
+  sensor_watch.cpp
   core_thread.cpp
   publisher_thread.cpp
   runtime.cpp)

@@ -221,6 +221,11 @@ TEST(LrodomdCli, ASilentLidarHoldsNothingBackAndTheDaemonStaysUp) {
   const std::string out = p.output();
   EXPECT_TRUE(has(out, "stopping on SIGINT")) << out;
   EXPECT_TRUE(has(out, "0 scans")) << out;
+  // Said once, with what it costs; the radar and the IMU (the log, played as a live bus) are not.
+  EXPECT_TRUE(has(out, "lidar: nothing for 0.")) << out;
+  EXPECT_TRUE(has(out, "no scans, so no poses until it is back")) << out;
+  EXPECT_FALSE(has(out, "radar: nothing for")) << out;
+  EXPECT_FALSE(has(out, "imu: nothing for")) << out;
   // 3 s of the 200 Hz IMU went through the core although no LiDAR scan ever came.
   const auto at = out.find(" IMU samples");
   ASSERT_NE(at, std::string::npos) << out;
