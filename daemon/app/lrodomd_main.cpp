@@ -9,7 +9,6 @@
 
 #include <spdlog/spdlog.h>
 
-#include <array>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -27,7 +26,6 @@
 #include "daemon/runtime/runtime.hpp"
 #include "daemon/runtime/sensor_watch.hpp"
 #include "daemon/runtime/thread_setup.hpp"
-#include "drivers/capture/candump_reader.hpp"
 #include "drivers/io/can_frame_source.hpp"
 
 namespace lrodom::daemon {
@@ -107,11 +105,8 @@ int run(const CommandLine& cl) {
   RuntimeHooks hooks;
   if (!cl.can_from_candump.empty()) {
     hooks.live_can_source = [&]() -> std::unique_ptr<drivers::io::CanFrameSource> {
-      std::string error;
-      auto reader = drivers::capture::CandumpReader::open(
-          cl.can_from_candump, candump_buses(driver_settings_of(config.sensors)), error);
-      if (!reader) throw InputError(error);
-      return std::make_unique<drivers::io::CandumpFrameSource>(std::move(reader), 1.0, true);
+      return candump_replay_source(cl.can_from_candump, driver_settings_of(config.sensors), 1.0,
+                                   true);
     };
   }
   std::unique_ptr<Runtime> runtime;

@@ -48,6 +48,18 @@ std::vector<drivers::capture::CandumpBus> candump_buses(const DriverSettings& d)
   return buses;
 }
 
+drivers::io::CanDriverConfig can_driver_config(const DriverSettings& d) {
+  drivers::io::CanDriverConfig c;
+  c.buses = can_bus_configs(d);
+  c.watermark_lookahead_ns = d.can_lookahead_ns;
+  return c;
+}
+
+core::LidarScan scan_slot_for(const DriverSettings& d) {
+  return core::LidarScan(drivers::velodyne::ScanAssembler::worst_case_points(
+      d.lidar.model.value_or(core::LidarModel::kUnknown)));
+}
+
 namespace {
 
 // Items a stream brings in twice the look-ahead, rounded up.

@@ -11,6 +11,7 @@
 #include "daemon/config/sensors_config.hpp"
 #include "drivers/capture/candump_reader.hpp"
 #include "drivers/io/can_dispatcher.hpp"
+#include "drivers/io/can_driver_thread.hpp"
 #include "drivers/smartmicro/radar_cycle_assembler.hpp"
 #include "drivers/velodyne/scan_assembler.hpp"
 #include "drivers/xsens/imu_sample_assembler.hpp"
@@ -45,6 +46,11 @@ DriverSettings driver_settings_of(const SensorsConfig& sensors);
 // on it) and as a candump log names them.
 std::vector<drivers::io::CanBusConfig> can_bus_configs(const DriverSettings& drivers);
 std::vector<drivers::capture::CandumpBus> candump_buses(const DriverSettings& drivers);
+// The CAN thread's configuration: those buses and the look-ahead of its watermarks. Whether it
+// waits for room and follows the clock is the caller's (replay or live).
+drivers::io::CanDriverConfig can_driver_config(const DriverSettings& drivers);
+// A LiDAR ring slot: room for the configured model's largest revolution.
+core::LidarScan scan_slot_for(const DriverSettings& drivers);
 
 // Throws ConfigError when the CAN streams' rings are too small for the look-ahead. The CAN
 // thread is the producer of both: the radar's and the IMU's watermarks trail the log by the

@@ -6,6 +6,7 @@ add_library(lrodom_daemon_runtime STATIC
   sensor_watch.cpp
   core_thread.cpp
   publisher_thread.cpp
+  replay_sources.cpp
   runtime.cpp)
 target_include_directories(lrodom_daemon_runtime PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lrodom_daemon_runtime

@@ -1,21 +1,13 @@
 #include "daemon/runtime/runtime.hpp"
 
-#include <array>
 #include <stdexcept>
 
 #include "daemon/runtime/thread_setup.hpp"
-#include "drivers/capture/candump_reader.hpp"
-#include "drivers/capture/pcap_udp_reader.hpp"
 #include "drivers/io/can_frame_source.hpp"
 #include "drivers/io/lidar_datagram_source.hpp"
 
 namespace lrodom::daemon {
 namespace {
-
-core::LidarScan make_scan_slot(const DriverSettings& d) {
-  return core::LidarScan(drivers::velodyne::ScanAssembler::worst_case_points(
-      d.lidar.model.value_or(core::LidarModel::kUnknown)));
-}
 
 drivers::io::LidarDriverConfig lidar_config(const LrodomdConfig& c, const DriverSettings& d,
                                             bool replay_at_full_speed) {
@@ -32,24 +24,6 @@ drivers::io::LidarDriverConfig lidar_config(const LrodomdConfig& c, const Driver
 
 // Live: a LiDAR silent this long hands on its open revolution and stops holding the core.
 constexpr core::TimeNs kLidarSilenceNs = 200'000'000;
-
-std::unique_ptr<drivers::io::LidarDatagramSource> pcap_source(const ReplayInputs& r,
-                                                              const DriverSettings& d) {
-  const std::array<std::uint16_t, 2> ports = {d.lidar_data_port, d.lidar_position_port};
-  std::string error;
-  auto reader = drivers::capture::PcapUdpReader::open(r.pcap, ports, error);
-  if (!reader) throw InputError(error);
-  return std::make_unique<drivers::io::PcapLidarSource>(std::move(reader), d.lidar_data_port,
-                                                        r.rate);
-}
-
-std::unique_ptr<drivers::io::CanFrameSource> candump_source(const ReplayInputs& r,
-                                                            const DriverSettings& d) {
-  std::string error;
-  auto reader = drivers::capture::CandumpReader::open(r.candump, candump_buses(d), error);
-  if (!reader) throw InputError(error);
-  return std::make_unique<drivers::io::CandumpFrameSource>(std::move(reader), r.rate);
-}
 
 // Live, one socket per bus: a missing interface is not fatal; its socket starts down and
 // reopens with backoff.
@@ -72,7 +46,7 @@ Runtime::Runtime(const LrodomdConfig& config, const std::optional<ReplayInputs>&
                  const std::string& tum_out, const RuntimeHooks& hooks)
     : config_(config),
       drivers_(driver_settings_of(config.sensors)),
-      lidar_ring_(config.runtime.lidar_ring, [&](std::size_t) { return make_scan_slot(drivers_); }),
+      lidar_ring_(config.runtime.lidar_ring, [&](std::size_t) { return scan_slot_for(drivers_); }),
       radar_ring_(config.runtime.radar_ring),
       imu_ring_(config.runtime.imu_ring),
       pose_ring_(config.runtime.pose_ring) {
@@ -97,13 +71,11 @@ Runtime::Runtime(const LrodomdConfig& config, const std::optional<ReplayInputs>&
     throw OutputError(e.what());
   }
 
-  drivers::io::CanDriverConfig can;
-  can.buses = can_bus_configs(drivers_);
+  drivers::io::CanDriverConfig can = can_driver_config(drivers_);
   can.wait_when_full = full_speed;
-  can.watermark_lookahead_ns = drivers_.can_lookahead_ns;
   can.watermarks_follow_clock = !replay;
   std::unique_ptr<drivers::io::CanFrameSource> can_source =
-      replay                  ? candump_source(*replay, drivers_)
+      replay                  ? candump_replay_source(replay->candump, drivers_, replay->rate)
       : hooks.live_can_source ? hooks.live_can_source()
                               : socketcan_source(drivers_);
   can_ = std::make_unique<drivers::io::CanDriverThread>(
@@ -113,8 +85,9 @@ Runtime::Runtime(const LrodomdConfig& config, const std::optional<ReplayInputs>&
   drivers::io::LidarDriverConfig lidar = lidar_config(config, drivers_, full_speed);
   if (!replay) lidar.silence_ns = kLidarSilenceNs;
   std::string error;
-  lidar_ = replay ? drivers::io::LidarDriverThread::create(lidar, pcap_source(*replay, drivers_),
-                                                           lidar_ring_, error, &lidar_watermark_)
+  lidar_ = replay ? drivers::io::LidarDriverThread::create(
+                       lidar, pcap_replay_source(replay->pcap, drivers_, replay->rate),
+                       lidar_ring_, error, &lidar_watermark_)
                   : drivers::io::LidarDriverThread::open(lidar, lidar_ring_, error,
                                                          &lidar_watermark_);
   if (!lidar_) throw std::runtime_error(error);

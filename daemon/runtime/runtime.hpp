@@ -21,18 +21,15 @@
 #include "daemon/config/lrodomd_config.hpp"
 #include "daemon/runtime/core_thread.hpp"
 #include "daemon/runtime/publisher_thread.hpp"
+#include "daemon/runtime/replay_sources.hpp"
 #include "drivers/io/can_driver_thread.hpp"
 #include "drivers/io/can_frame_source.hpp"
 #include "drivers/io/lidar_driver_thread.hpp"
 
 namespace lrodom::daemon {
 
-// A capture that cannot be read, and an output that cannot be created: the daemon's exit codes
-// tell them apart from a socket or device that cannot be opened (std::runtime_error).
-class InputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+// An output that cannot be created: the daemon's exit codes tell it apart from a capture that
+// cannot be read (InputError) and a socket or device that cannot be opened (std::runtime_error).
 class OutputError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

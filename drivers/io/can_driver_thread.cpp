@@ -47,22 +47,37 @@ CanDriverStats CanDriverThread::stats() const { return published_.read(); }
 void CanDriverThread::run() noexcept {
   while (!worker_.stop_requested()) {
     worker_.beat();
-    const CanSourceRead r = source_->read(*batch_, config_.poll_timeout_ms);
-    for (int i = 0; i < r.count; ++i) handle((*batch_)[static_cast<std::size_t>(i)]);
-    if (r.count == 0 && config_.watermarks_follow_clock) {
-      advance_watermarks(detail::clock_now(CLOCK_REALTIME));
-    }
-    if (r.status == CanSourceStatus::kEnd) {
-      local_stats_.finished = true;
-      if (watermarks_.radar != nullptr) watermarks_.radar->finish();
-      if (watermarks_.imu != nullptr) watermarks_.imu->finish();
-      break;
-    }
+    if (!read_once(config_.poll_timeout_ms)) break;
     if (published_.due()) {
       collect_stats();
       published_.publish_now_and_then(local_stats_);
     }
   }
+  wind_up();
+}
+
+bool CanDriverThread::step(int timeout_ms) noexcept {
+  if (ended_) return false;
+  if (read_once(timeout_ms)) return true;
+  wind_up();
+  ended_ = true;
+  return false;
+}
+
+bool CanDriverThread::read_once(int timeout_ms) noexcept {
+  const CanSourceRead r = source_->read(*batch_, timeout_ms);
+  for (int i = 0; i < r.count; ++i) handle((*batch_)[static_cast<std::size_t>(i)]);
+  if (r.count == 0 && config_.watermarks_follow_clock) {
+    advance_watermarks(detail::clock_now(CLOCK_REALTIME));
+  }
+  if (r.status != CanSourceStatus::kEnd) return true;
+  local_stats_.finished = true;
+  if (watermarks_.radar != nullptr) watermarks_.radar->finish();
+  if (watermarks_.imu != nullptr) watermarks_.imu->finish();
+  return false;
+}
+
+void CanDriverThread::wind_up() noexcept {
   collect_stats();
   local_stats_.stopped = true;
   published_.publish_final(local_stats_);

@@ -86,6 +86,11 @@ class CanDriverThread {
 
   void start();
   void stop();  // asks the thread to finish and waits for it
+  // Instead of the thread, in the caller's (a single-threaded replay): one read of the source,
+  // waiting at most timeout_ms, handled as the thread handles it. False once the source has
+  // ended: the watermarks are then finished and the final counts published. With
+  // wait_when_full a full ring would wait for ever: leave it off.
+  bool step(int timeout_ms) noexcept;
 
   // Safe from any thread.
   CanDriverStats stats() const;
@@ -94,6 +99,8 @@ class CanDriverThread {
 
  private:
   void run() noexcept;
+  bool read_once(int timeout_ms) noexcept;  // false: the source has ended
+  void wind_up() noexcept;                  // the final counts
   void handle(const can::CanFrame& frame) noexcept;
   // The log or the bus has been read up to bus_time: what is complete by then.
   void advance_watermarks(core::TimeNs bus_time) noexcept;
@@ -114,6 +121,7 @@ class CanDriverThread {
   std::array<CanDispatcher*, 256> dispatcher_of_bus_{};     // by CanFrame::bus
   std::unique_ptr<std::array<can::CanFrame, kMaxCanBatch>> batch_;
   CanDriverStats local_stats_;
+  bool ended_ = false;  // step(): wound up
 
   PublishedStats<CanDriverStats> published_;
   WorkerThread worker_;  // last: the thread ends before the members it uses go

@@ -108,32 +108,49 @@ void LidarDriverThread::run() noexcept {
   last_data_ns_ = detail::clock_now(CLOCK_REALTIME);
   while (!worker_.stop_requested()) {
     worker_.beat();
-    const LidarSourceRead r = source_->read(*batch_, ports_, config_.poll_timeout_ms);
-    bool data = false;
-    for (int i = 0; i < r.count; ++i) {
-      const ReceivedDatagram& d = (*batch_)[static_cast<std::size_t>(i)];
-      if (ports_[static_cast<std::size_t>(i)] == LidarPort::kPosition) {
-        handle_position(d);
-        continue;
-      }
-      assembler_.add_packet(d.bytes(), d.receive_time_ns);
-      advance_watermark();
-      data = true;
-    }
-    if (data) {
-      last_data_ns_ = detail::clock_now(CLOCK_REALTIME);
-    } else {
-      handle_silence();
-    }
-    if (r.status == LidarSourceStatus::kEnd) {
-      local_stats_.finished = true;
-      break;
-    }
+    if (!read_once(config_.poll_timeout_ms)) break;
     if (published_.due()) {
       collect_stats();
       published_.publish_now_and_then(local_stats_);
     }
   }
+  wind_up();
+}
+
+bool LidarDriverThread::step(int timeout_ms) noexcept {
+  if (ended_) return false;
+  if (read_once(timeout_ms)) return true;
+  wind_up();
+  ended_ = true;
+  return false;
+}
+
+bool LidarDriverThread::read_once(int timeout_ms) noexcept {
+  const LidarSourceRead r = source_->read(*batch_, ports_, timeout_ms);
+  bool data = false;
+  for (int i = 0; i < r.count; ++i) {
+    const ReceivedDatagram& d = (*batch_)[static_cast<std::size_t>(i)];
+    if (ports_[static_cast<std::size_t>(i)] == LidarPort::kPosition) {
+      handle_position(d);
+      continue;
+    }
+    assembler_.add_packet(d.bytes(), d.receive_time_ns);
+    advance_watermark();
+    data = true;
+  }
+  if (data) {
+    last_data_ns_ = detail::clock_now(CLOCK_REALTIME);
+  } else {
+    handle_silence();
+  }
+  if (r.status == LidarSourceStatus::kEnd) {
+    local_stats_.finished = true;
+    return false;
+  }
+  return true;
+}
+
+void LidarDriverThread::wind_up() noexcept {
   assembler_.flush();
   if (watermark_ != nullptr && local_stats_.finished) watermark_->finish();
   collect_stats();

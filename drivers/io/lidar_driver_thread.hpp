@@ -72,6 +72,11 @@ class LidarDriverThread {
   void start();
   // Asks the thread to finish, waits for it, and publishes the revolution in progress.
   void stop();
+  // Instead of the thread, in the caller's (a single-threaded replay): one read of the source,
+  // waiting at most timeout_ms, handled as the thread handles it. False once the source has
+  // ended: the revolution in progress is then published, the watermark finished and the final
+  // counts published. With wait_when_full a full ring would wait for ever: leave it off.
+  bool step(int timeout_ms) noexcept;
 
   // Safe from any thread.
   LidarDriverStats stats() const;
@@ -97,6 +102,8 @@ class LidarDriverThread {
   LidarDriverThread(const LidarDriverConfig& config, std::unique_ptr<LidarDatagramSource> source,
                     LidarScanRing& ring, core::StreamWatermark* watermark);
   void run() noexcept;
+  bool read_once(int timeout_ms) noexcept;  // false: the source has ended
+  void wind_up() noexcept;  // the open revolution, the watermark's end, the final counts
   void handle_position(const ReceivedDatagram& d) noexcept;
   void advance_watermark() noexcept;  // after each data packet
   void handle_silence() noexcept;     // after a read that brought no data packet
@@ -112,6 +119,7 @@ class LidarDriverThread {
   std::array<LidarPort, kMaxBatch> ports_{};
   core::TimeNs last_data_ns_ = 0;  // host time of the last data packet (or of the start)
   LidarDriverStats local_stats_;
+  bool ended_ = false;  // step(): wound up
 
   PublishedStats<LidarDriverStats> published_;
   WorkerThread worker_;  // last: the thread ends before the members it uses go

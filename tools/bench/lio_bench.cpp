@@ -66,7 +66,7 @@ LioFigures replay_lio(const SensorSetup& setup, const std::string& pcap, const s
                       ScanLog& log) {
   LioFigures f;
   f.method = config.method;
-  SensorReplay replay(pcap, candump, setup.replay);
+  SensorReplay replay(pcap, candump, setup.drivers);
   const auto pipeline = std::make_unique<core::OdometryPipeline>(config, setup.body_from_lidar,
                                                                  setup.body_from_radar);
   std::vector<double> times_ms;

@@ -162,7 +162,7 @@ SelectorFigures evaluate_selector(const sim::Scenario& s, const std::string& dir
   }
 
   const SensorSetup setup = sensor_setup_of_run(dir);
-  SensorReplay replay(dir + "/lidar.pcap", dir + "/can.log", setup.replay);
+  SensorReplay replay(dir + "/lidar.pcap", dir + "/can.log", setup.drivers);
   // The daemon's pipeline, whole: its radar-cycle history, its ego-velocity (with the filter's
   // prior), the motion the selector is given; graded here on the selector's output.
   core::PipelineConfig pipeline_config;

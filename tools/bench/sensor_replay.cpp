@@ -3,151 +3,93 @@
 #include <optional>
 #include <stdexcept>
 
+#include "daemon/runtime/replay_sources.hpp"
+
 namespace lrodom::bench {
 namespace {
 
-std::size_t scan_capacity(const ReplayConfig& c) {
-  return drivers::velodyne::ScanAssembler::worst_case_points(
-      c.drivers.lidar.model.value_or(core::LidarModel::kUnknown));
-}
+// The rings need only hold what one step of a driver can bring beyond what the merger takes:
+// a read of 64 datagrams (85 ms of a VLP-16) completes at most one revolution, and the CAN log
+// is read only while the radar and IMU streams are behind, 60 ms of look-ahead plus a read of
+// 64 frames. A full ring drops (counted in the drivers' stats): the tests check it never does.
+constexpr std::size_t kLidarRing = 4;
+constexpr std::size_t kRadarRing = 64;
+constexpr std::size_t kImuRing = 1024;
 
 }  // namespace
 
 SensorReplay::SensorReplay(const std::string& pcap_path, const std::string& can_path,
-                           const ReplayConfig& config)
-    : config_(config), sink_(scan_capacity(config)) {
-  for (const drivers::io::CanBusConfig& bus : daemon::can_bus_configs(config_.drivers)) {
-    dispatchers_.emplace_back(bus);
-  }
+                           const daemon::DriverSettings& drivers)
+    : lidar_ring_(kLidarRing, [&](std::size_t) { return daemon::scan_slot_for(drivers); }),
+      radar_ring_(kRadarRing),
+      imu_ring_(kImuRing),
+      merger_(drivers.scan_wait_ns) {
+  drivers::io::LidarDriverConfig lidar;
+  lidar.assembler = drivers.lidar;
   std::string error;
-  const std::array<std::uint16_t, 1> ports = {config_.drivers.lidar_data_port};
-  pcap_ = drivers::capture::PcapUdpReader::open(pcap_path, ports, error);
-  if (!pcap_) throw std::runtime_error(error);
-  can_ = drivers::capture::CandumpReader::open(can_path, daemon::candump_buses(config_.drivers),
-                                               error);
-  if (!can_) throw std::runtime_error(error);
-  assembler_ = std::make_unique<drivers::velodyne::ScanAssembler>(config_.drivers.lidar, sink_);
+  lidar_ = drivers::io::LidarDriverThread::create(
+      lidar, daemon::pcap_replay_source(pcap_path, drivers, 0.0), lidar_ring_, error,
+      &watermark(core::InputStream::kLidar));
+  if (!lidar_) throw std::runtime_error(error);
+  can_ = std::make_unique<drivers::io::CanDriverThread>(
+      daemon::can_driver_config(drivers), daemon::candump_replay_source(can_path, drivers, 0.0),
+      radar_ring_, imu_ring_,
+      drivers::io::CanWatermarks{&watermark(core::InputStream::kRadar),
+                                 &watermark(core::InputStream::kImu)});
 }
 
 const core::LidarScan* SensorReplay::next() {
   using core::InputStream;
+  if (holding_scan_) {
+    lidar_ring_.release();
+    holding_scan_ = false;
+  }
   for (;;) {
     const std::array<core::StreamView, core::kInputStreams> v = views();
     if (const std::optional<InputStream> stream = merger_.next(v)) {
       switch (*stream) {
-        case InputStream::kImu:
-          release_imu();
+        case InputStream::kImu: {
+          core::ImuSample sample;
+          imu_ring_.try_pop(sample);
+          if (on_imu_) on_imu_(sample);
           continue;
-        case InputStream::kRadar:
-          release_radar();
-          continue;
-        case InputStream::kLidar: {
-          // It stays intact until the next call: the assembler fills the sink's other scan.
-          const core::LidarScan* scan = sink_.ready();
-          sink_.take();
-          return scan;
         }
+        case InputStream::kRadar:
+          radar_ring_.try_pop(radar_);
+          if (on_radar_) on_radar_(radar_);
+          continue;
+        case InputStream::kLidar:
+          holding_scan_ = true;
+          return lidar_ring_.try_front();
       }
     }
     if (core::InputMerger::all_finished(v)) return nullptr;
     // Read on where the merger is held back: the CAN log while a scan waits for it, else the
     // capture that is behind.
-    if (sink_.ready() != nullptr || pcap_done_) {
-      read_can();
-    } else if (can_done_ || v[static_cast<std::size_t>(InputStream::kLidar)].watermark <=
-                                v[static_cast<std::size_t>(InputStream::kImu)].watermark) {
-      read_pcap();
+    const bool scan_waiting = v[static_cast<std::size_t>(InputStream::kLidar)].head.has_value();
+    if (!can_ended_ && (scan_waiting || lidar_ended_ ||
+                        v[static_cast<std::size_t>(InputStream::kLidar)].watermark >
+                            v[static_cast<std::size_t>(InputStream::kImu)].watermark)) {
+      can_ended_ = !can_->step(0);
+    } else if (!lidar_ended_) {
+      lidar_ended_ = !lidar_->step(0);
     } else {
-      read_can();
+      throw std::logic_error("replay: both captures read and the merger still waits");
     }
   }
 }
 
-std::array<core::StreamView, core::kInputStreams> SensorReplay::views() const {
+std::array<core::StreamView, core::kInputStreams> SensorReplay::views() noexcept {
+  // As the core thread sees the rings (daemon/runtime/core_thread.cpp): each watermark before
+  // its ring's head.
   std::array<core::StreamView, core::kInputStreams> v;
-  for (std::size_t i = 0; i < core::kInputStreams; ++i) v[i].watermark = watermarks_[i].watermark();
-  if (!imu_queue_.empty()) v[0].head = imu_queue_.front().time_ns;
-  if (!radar_queue_.empty()) v[1].head = radar_queue_.front().time_ns;
-  if (const core::LidarScan* scan = sink_.ready()) v[2].head = scan->end_ns;
+  v[0].watermark = watermarks_[0].watermark();
+  if (const core::ImuSample* s = imu_ring_.try_front()) v[0].head = s->time_ns;
+  v[1].watermark = watermarks_[1].watermark();
+  if (const core::RadarScan* r = radar_ring_.try_front()) v[1].head = r->time_ns;
+  v[2].watermark = watermarks_[2].watermark();
+  if (const core::LidarScan* l = lidar_ring_.try_front()) v[2].head = l->end_ns;
   return v;
-}
-
-void SensorReplay::read_pcap() {
-  core::StreamWatermark& lidar = watermarks_[static_cast<std::size_t>(core::InputStream::kLidar)];
-  drivers::capture::CapturedDatagram d;
-  const bool more = pcap_->next(d) == drivers::capture::ReadStatus::kDatagram;
-  if (more) {
-    assembler_->add_packet(d.payload, d.capture_time_ns);
-  } else {
-    pcap_done_ = true;
-    assembler_->flush();
-  }
-  if (const core::LidarScan* scan = sink_.ready()) {
-    if (lidar.admit(scan->end_ns)) {
-      lidar.advance(scan->end_ns);
-    } else {
-      sink_.take();
-    }
-  }
-  if (!more) {
-    lidar.finish();
-  } else if (const std::optional<core::TimeNs> t = assembler_->unpublished_end_bound()) {
-    lidar.advance(*t - 1);
-  }
-}
-
-void SensorReplay::read_can() {
-  using core::InputStream;
-  core::StreamWatermark& radar = watermarks_[static_cast<std::size_t>(InputStream::kRadar)];
-  core::StreamWatermark& imu = watermarks_[static_cast<std::size_t>(InputStream::kImu)];
-  drivers::can::CanFrame frame;
-  if (can_->next(frame) != drivers::capture::CandumpReadStatus::kFrame) {
-    can_done_ = true;
-    radar.finish();
-    imu.finish();
-    return;
-  }
-  // The reader gives only the configured buses, numbered as the dispatchers are.
-  drivers::io::CanDispatcher& dispatcher = dispatchers_[frame.bus];
-  switch (dispatcher.dispatch(frame)) {
-    case drivers::io::DispatchOutcome::kRadarScan:
-      push(InputStream::kRadar, radar_queue_, dispatcher.radar_scan(),
-           dispatcher.radar_scan().time_ns);
-      break;
-    case drivers::io::DispatchOutcome::kImuSample:
-      push(InputStream::kImu, imu_queue_, dispatcher.imu_sample(),
-           dispatcher.imu_sample().time_ns);
-      break;
-    case drivers::io::DispatchOutcome::kNothing:
-      break;
-  }
-  radar.advance(frame.time_ns - config_.drivers.can_lookahead_ns);
-  imu.advance(frame.time_ns - config_.drivers.can_lookahead_ns);
-}
-
-template <typename Item>
-void SensorReplay::push(core::InputStream stream, std::deque<Item>& queue, const Item& item,
-                        core::TimeNs key) {
-  core::StreamWatermark& w = watermarks_[static_cast<std::size_t>(stream)];
-  if (!w.admit(key)) return;
-  queue.push_back(item);
-  w.advance(key);
-}
-
-void SensorReplay::release_radar() {
-  radar_.push_back(radar_queue_.front());
-  radar_queue_.pop_front();
-  if (on_radar_) on_radar_(radar_.back());
-  if (radar_.size() > config_.radar_history) radar_.pop_front();
-}
-
-void SensorReplay::release_imu() {
-  imu_.push_back(imu_queue_.front());
-  imu_queue_.pop_front();
-  if (on_imu_) on_imu_(imu_.back());
-  while (!imu_.empty() && imu_.front().time_ns < imu_.back().time_ns - config_.imu_history_ns) {
-    imu_.pop_front();
-  }
 }
 
 }  // namespace lrodom::bench

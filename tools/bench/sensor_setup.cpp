@@ -6,7 +6,7 @@ namespace lrodom::bench {
 
 SensorSetup sensor_setup_of(const daemon::SensorsConfig& sensors) {
   SensorSetup out;
-  out.replay.drivers = daemon::driver_settings_of(sensors);
+  out.drivers = daemon::driver_settings_of(sensors);
   out.body_from_lidar = sensors.lidar.body_from_lidar;
   out.body_from_radar = sensors.radar.body_from_radar;
   return out;

@@ -8,12 +8,12 @@
 #include <string>
 
 #include "daemon/config/sensors_config.hpp"
-#include "tools/bench/sensor_replay.hpp"
+#include "daemon/config/driver_settings.hpp"
 
 namespace lrodom::bench {
 
 struct SensorSetup {
-  ReplayConfig replay;
+  daemon::DriverSettings drivers;
   Eigen::Isometry3d body_from_lidar = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d body_from_radar = Eigen::Isometry3d::Identity();
 };

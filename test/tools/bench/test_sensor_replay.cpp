@@ -1,8 +1,7 @@
-// The single-threaded replay against the simulator's own counts of what it wrote: every IMU
+// The single-threaded replay (the daemon's drivers, stepped) against the simulator's own counts
+// of what it wrote: every IMU
 // sample and radar cycle of the log handed on, every whole scan of the pcap, all in the input
 // merger's order (time, then IMU, radar, LiDAR), with the LiDAR present and with it silent.
-
-#include "tools/bench/sensor_replay.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,6 +12,7 @@
 #include <vector>
 
 #include "test/tools/sim/runner/check_scenario.hpp"
+#include "tools/bench/sensor_replay.hpp"
 #include "tools/bench/sensor_setup.hpp"
 #include "tools/sim/scenario/scenario_loader.hpp"
 
@@ -28,7 +28,8 @@ struct Replayed {
 };
 
 Replayed replay_all(const sim::test::RunDir& run) {
-  SensorReplay replay(run.file("lidar.pcap"), run.file("can.log"), sensor_setup_of_run(run.path()).replay);
+  SensorReplay replay(run.file("lidar.pcap"), run.file("can.log"),
+                      sensor_setup_of_run(run.path()).drivers);
   Replayed r;
   replay.on_imu([&](const core::ImuSample& i) {
     r.order.emplace_back(i.time_ns, InputStream::kImu);
@@ -45,6 +46,11 @@ Replayed replay_all(const sim::test::RunDir& run) {
   for (const InputStream stream : {InputStream::kImu, InputStream::kRadar, InputStream::kLidar}) {
     EXPECT_EQ(replay.late(stream), 0u);
   }
+  // Stepped in this thread, the drivers never find a ring full (sensor_replay.cpp's sizes).
+  EXPECT_EQ(replay.lidar_stats().assembler.scans_dropped, 0u);
+  EXPECT_EQ(replay.can_stats().radar_scans_dropped, 0u);
+  EXPECT_EQ(replay.can_stats().imu_samples_dropped, 0u);
+  EXPECT_TRUE(replay.lidar_stats().finished && replay.can_stats().finished);
   return r;
 }
 
@@ -86,7 +92,8 @@ TEST(SensorReplay, HandsOnEverythingTheSimulatorWroteInTimeOrder) {
 
 TEST(SensorReplay, ASilentLidarHoldsNothingBack) {
   auto s = sim::load_scenario("carpark", {.seed = 3, .duration_s = 8.0});
-  s->lidar.deleted.push_back({s->start_ns + 2 * core::kNsPerSec, s->start_ns + 6 * core::kNsPerSec});
+  s->lidar.deleted.push_back(
+      {s->start_ns + 2 * core::kNsPerSec, s->start_ns + 6 * core::kNsPerSec});
   const sim::test::RunDir run(*s);
   const Replayed r = replay_all(run);
   EXPECT_EQ(r.imu, run.summary().can.imu_samples);
@@ -95,7 +102,8 @@ TEST(SensorReplay, ASilentLidarHoldsNothingBack) {
   // Inside the gap the IMU and the radar still come, in time: 4 s at 200 Hz.
   std::size_t imu_in_gap = 0;
   for (const auto& [t, stream] : r.order) {
-    imu_in_gap += stream == InputStream::kImu && t > s->start_ns + 2 * core::kNsPerSec + 100'000'000 &&
+    imu_in_gap += stream == InputStream::kImu &&
+                  t > s->start_ns + 2 * core::kNsPerSec + 100'000'000 &&
                   t < s->start_ns + 6 * core::kNsPerSec - 100'000'000;
   }
   EXPECT_NEAR(static_cast<double>(imu_in_gap), 3.8 * 200, 4);
