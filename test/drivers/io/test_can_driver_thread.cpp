@@ -16,6 +16,7 @@
 
 #include "drivers/io/can_driver_thread.hpp"
 #include "test/drivers/io/can_test_streams.hpp"
+#include "test/support/wait_for.hpp"
 
 namespace lrodom::drivers::io {
 namespace {
@@ -47,16 +48,6 @@ std::unique_ptr<CanFrameSource> replay(const std::string& path, double speed) {
   return std::make_unique<CandumpFrameSource>(std::move(reader), speed);
 }
 
-template <typename Pred>
-bool wait_for(Pred pred, std::chrono::seconds limit = std::chrono::seconds(20)) {
-  const auto deadline = std::chrono::steady_clock::now() + limit;
-  while (!pred()) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  return true;
-}
-
 TEST(CanDriverThread, ReplayWithBackPressureLosesNothing) {
   const test::MixedBus stream = test::mixed_bus(20);
   const std::string log = write_log(stream, "lrodom-can-replay");
@@ -69,7 +60,7 @@ TEST(CanDriverThread, ReplayWithBackPressureLosesNothing) {
   int scans = 0;
   int samples = 0;
   std::uint32_t expected_cycle = 0;
-  ASSERT_TRUE(wait_for([&] {
+  ASSERT_TRUE(test::wait_for([&] {
     core::RadarScan s;
     while (radar.try_pop(s)) {
       EXPECT_EQ(s.cycle_count, expected_cycle++);
@@ -113,7 +104,7 @@ TEST(CanDriverThread, WatermarksFollowTheLogAndRefuseWhatComesBehindThem) {
   CanDriverThread driver(config, replay(log, 0.0), radar, imu,
                          {&radar_watermark, &imu_watermark});
   driver.start();
-  ASSERT_TRUE(wait_for([&] { return driver.stats().finished; }));
+  ASSERT_TRUE(test::wait_for([&] { return driver.stats().finished; }));
   driver.stop();
   const CanDriverStats s = driver.stats();
   EXPECT_EQ(s.radar_scans, 10u);
@@ -138,7 +129,7 @@ TEST(CanDriverThread, LiveFullRingsDropTheNewestAndCountThem) {
   ImuSampleRing imu(8);
   CanDriverThread driver(one_bus(), replay(log, 0.0), radar, imu);  // nobody consumes
   driver.start();
-  ASSERT_TRUE(wait_for([&] { return driver.stats().finished; }));
+  ASSERT_TRUE(test::wait_for([&] { return driver.stats().finished; }));
   driver.stop();
   const CanDriverStats s = driver.stats();
   EXPECT_EQ(s.radar_scans, 2u);
@@ -159,7 +150,7 @@ TEST(CanDriverThread, PacedReplayTakesAsLongAsTheRecording) {
   const auto start = std::chrono::steady_clock::now();
   CanDriverThread driver(one_bus(), replay(log, 1.0), radar, imu);
   driver.start();
-  ASSERT_TRUE(wait_for([&] { return driver.stats().finished; }));
+  ASSERT_TRUE(test::wait_for([&] { return driver.stats().finished; }));
   const auto elapsed = std::chrono::steady_clock::now() - start;
   driver.stop();
   // The last frame was logged 0.297 s after the first; pacing may only be late, never early,
@@ -197,7 +188,7 @@ TEST(CanDriverThread, SocketCanReadPathThroughASocketpair) {
     const auto raw = kernel_frame(f);
     ASSERT_EQ(::send(fds[1], raw.data(), raw.size(), 0), static_cast<ssize_t>(raw.size()));
   }
-  ASSERT_TRUE(wait_for([&] { return driver.stats().radar_scans == 3; }));
+  ASSERT_TRUE(test::wait_for([&] { return driver.stats().radar_scans == 3; }));
   driver.stop();
   ::close(fds[1]);
   const CanDriverStats s = driver.stats();

@@ -17,6 +17,7 @@
 #include "drivers/io/lidar_driver_thread.hpp"
 #include "test/drivers/io/udp_test_support.hpp"
 #include "test/drivers/velodyne/synthetic_packets.hpp"
+#include "test/support/wait_for.hpp"
 
 namespace lrodom::drivers::io {
 namespace {
@@ -60,16 +61,6 @@ LidarDriverConfig loopback_config() {
   return config;
 }
 
-template <typename Pred>
-bool wait_for(Pred pred) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-  while (!pred()) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return true;
-}
-
 class CopySink : public velodyne::ScanSink {
  public:
   LidarScan* begin_scan() noexcept override { return &working_; }
@@ -109,7 +100,7 @@ TEST(LidarDriverThread, LoopbackDeliversTheSameScansAsTheCapture) {
   for (const auto& p : payloads.data) {
     ASSERT_EQ(sender.send_to("127.0.0.1", driver->data_port(), p), 0);
   }
-  ASSERT_TRUE(wait_for([&] { return driver->stats().assembler.data_packets == 84; }));
+  ASSERT_TRUE(test::wait_for([&] { return driver->stats().assembler.data_packets == 84; }));
   driver->stop();  // publishes the revolution in progress
 
   std::vector<std::unique_ptr<LidarScan>> live;
@@ -172,7 +163,7 @@ TEST(LidarDriverThread, PcapReplayWithBackPressureGivesTheCapturesScansInOrder) 
   ASSERT_NE(driver, nullptr) << error;
   driver->start();
   std::vector<core::TimeNs> ends;
-  ASSERT_TRUE(wait_for([&] {
+  ASSERT_TRUE(test::wait_for([&] {
     if (const LidarScan* s = ring.try_front()) {
       // The watermark is at or past a scan once it is in the ring, and short of the next one.
       EXPECT_GE(watermark.watermark(), s->end_ns);
@@ -205,7 +196,7 @@ TEST(LidarDriverThread, PacedPcapReplayTakesAsLongAsTheRecording) {
   ASSERT_NE(driver, nullptr) << error;
   const auto start = std::chrono::steady_clock::now();
   driver->start();
-  ASSERT_TRUE(wait_for([&] { return driver->stats().finished; }));
+  ASSERT_TRUE(test::wait_for([&] { return driver->stats().finished; }));
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   driver->stop();
   // The capture spans 0.110 s; the stats are published every 50 ms, so allow for that late.
@@ -227,7 +218,7 @@ TEST(LidarDriverThread, FullRingDropsTheNewestScansAndCountsThem) {
     ASSERT_EQ(sender.send_to("127.0.0.1", driver->data_port(), stream.packet(n)), 0);
     if (n % 50 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
-  ASSERT_TRUE(wait_for([&] { return driver->stats().assembler.data_packets == 300; }));
+  ASSERT_TRUE(test::wait_for([&] { return driver->stats().assembler.data_packets == 300; }));
   driver->stop();
   const LidarDriverStats stats = driver->stats();
   // Five revolutions (see the assembler's tests); only the first finds the one slot free.
@@ -254,7 +245,7 @@ TEST(LidarDriverThread, StoppingPublishesTheFinalCountsWhileReadersPoll) {
     ASSERT_EQ(sender.send_to("127.0.0.1", driver->data_port(), stream.packet(n)), 0);
     if (n % 50 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
-  ASSERT_TRUE(wait_for([&] { return driver->stats().assembler.data_packets == 200; }));
+  ASSERT_TRUE(test::wait_for([&] { return driver->stats().assembler.data_packets == 200; }));
   const LidarDriverStats running = driver->stats();
   EXPECT_FALSE(running.stopped);
   std::atomic<bool> reading{true};
@@ -295,7 +286,7 @@ TEST(LidarDriverThread, ThreadIsNamedAndPositionPacketsAreCounted) {
   driver->start();
   test_support::UdpSender sender;
   for (const auto& p : payloads.position) ASSERT_EQ(sender.send_to("127.0.0.1", position_port, p), 0);
-  ASSERT_TRUE(wait_for([&] { return driver->stats().position_packets == 16; }));
+  ASSERT_TRUE(test::wait_for([&] { return driver->stats().position_packets == 16; }));
 
   bool named = false;
   if (DIR* dir = opendir("/proc/self/task")) {

@@ -10,20 +10,10 @@
 #include <thread>
 
 #include "drivers/io/worker_thread.hpp"
+#include "test/support/wait_for.hpp"
 
 namespace lrodom::drivers::io {
 namespace {
-
-// Waits up to 10 s for `done`.
-template <typename F>
-bool eventually(F done) {
-  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > until) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  return true;
-}
 
 TEST(WorkerThread, KernelSeesTheNameCutToFifteenCharacters) {
   WorkerThread worker("lrodom-a-very-long-name");
@@ -36,7 +26,7 @@ TEST(WorkerThread, KernelSeesTheNameCutToFifteenCharacters) {
     while (!worker.stop_requested()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   });
   // The name is set just after the thread starts: read it from outside once the loop runs.
-  ASSERT_TRUE(eventually([&] { return named.load(); }));
+  ASSERT_TRUE(test::wait_for([&] { return named.load(); }));
   std::array<char, 16> outside{};
   ASSERT_EQ(pthread_getname_np(worker.native_handle(), outside.data(), outside.size()), 0);
   EXPECT_EQ(std::string(outside.data()), "lrodom-a-very-l");
@@ -56,7 +46,7 @@ TEST(WorkerThread, HeartbeatCountsTheLoopsBeatsAndStopEndsTheLoop) {
       std::this_thread::sleep_for(std::chrono::microseconds(100));
     }
   });
-  ASSERT_TRUE(eventually([&] { return beats.load() == 25; }));
+  ASSERT_TRUE(test::wait_for([&] { return beats.load() == 25; }));
   EXPECT_EQ(worker.heartbeat(), 25u);
   EXPECT_FALSE(worker.ended());
   worker.stop();
