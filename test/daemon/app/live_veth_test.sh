@@ -8,9 +8,7 @@
 # usage: live_veth_test.sh LRODOMD LRODOM_SIM
 # exit:  0 pass, 1 fail, 2 usage, 77 skip (not root, a tool missing, no netns or veth support)
 set -euo pipefail
-
-skip() { echo "SKIP: $*"; exit 77; }
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "${BASH_SOURCE[0]}")/../../support/veth_namespace.sh"
 
 [[ $# -eq 2 ]] || { echo "usage: $0 LRODOMD LRODOM_SIM" >&2; exit 2; }
 lrodomd=$1
@@ -20,9 +18,6 @@ for tool in ip tcpreplay timeout; do
   command -v "$tool" >/dev/null || skip "$tool not found (packages iproute2, tcpreplay, coreutils)"
 done
 
-ns=lrodom_live_$$
-host_if=lrlh$$
-ns_if=lrln$$
 work=$(mktemp -d)
 daemon_pid=""
 cleanup() {
@@ -30,8 +25,7 @@ cleanup() {
     kill -KILL "$daemon_pid" 2>/dev/null || true
     wait "$daemon_pid" 2>/dev/null || true
   fi
-  timeout 10 ip link del "$host_if" 2>/dev/null || true
-  timeout 10 ip netns del "$ns" 2>/dev/null || true
+  veth_namespace_down
   rm -rf "$work"
 }
 trap cleanup EXIT
@@ -41,21 +35,9 @@ run() { timeout 60 "$@" || fail "'$*' failed or timed out"; }
 # 9 s of `carpark`: 5 s standing (the filter initialises in the first), then driving off.
 run "$sim" --scenario carpark --seed 4 --duration 9 --out "$work/run" >/dev/null
 
-timeout 10 ip netns add "$ns" 2>"$work/err" || skip "cannot create a network namespace: $(cat "$work/err")"
-timeout 10 ip link add "$host_if" type veth peer name "$ns_if" 2>"$work/err" ||
-  skip "cannot create a veth pair: $(cat "$work/err")"
-run ip link set "$ns_if" netns "$ns"
-# The simulator's LiDAR sends from 192.168.1.201 to the broadcast address and MAC.
-run ip -n "$ns" addr add 192.168.1.77/24 dev "$ns_if"
-run ip -n "$ns" link set "$ns_if" up
-run ip -n "$ns" link set lo up
-run ip link set "$host_if" up
-for ((i = 0; i < 100; i++)); do
-  ip -o link show dev "$host_if" | grep -q 'state UP' &&
-    ip -n "$ns" -o link show dev "$ns_if" | grep -q 'state UP' && break
-  sleep 0.05
-done
-ip -o link show dev "$host_if" | grep -q 'state UP' || fail "veth $host_if did not come up"
+veth_namespace_up live "$work"
+ns=$VETH_NS
+host_if=$VETH_HOST_IF
 
 timeout 60 ip netns exec "$ns" "$lrodomd" --config "$work/run/lrodomd.yaml" \
   --can-from-candump "$work/run/can.log" --tum-out "$work/live.tum" >"$work/daemon.log" 2>&1 &

@@ -18,15 +18,7 @@
 # fixes the checksums; --fixlen does not help, as it only acts on records captured shorter than
 # they were on the wire, and here every record is complete.
 set -euo pipefail
-
-skip() {
-  echo "SKIP: $*"
-  exit 77
-}
-fail() {
-  echo "FAIL: $*" >&2
-  exit 1
-}
+source "$(dirname "${BASH_SOURCE[0]}")/../../support/veth_namespace.sh"
 
 [[ $# -eq 2 ]] || { echo "usage: $0 PROBE PCAP" >&2; exit 2; }
 probe=$1
@@ -38,10 +30,6 @@ done
 [[ -x $probe ]] || fail "probe $probe is not an executable"
 [[ -r $pcap ]] || fail "capture $pcap is not readable"
 
-# Unique per run; interface names must stay within 15 characters (4 + at most 7 pid digits).
-ns=lrodom_replay_$$
-host_if=lrvh$$
-ns_if=lrvn$$
 work=$(mktemp -d)
 probe_pid=""
 
@@ -50,8 +38,7 @@ cleanup() {
     kill "$probe_pid" 2>/dev/null || true
     wait "$probe_pid" 2>/dev/null || true
   fi
-  timeout 10 ip link del "$host_if" 2>/dev/null || true  # also removes the peer
-  timeout 10 ip netns del "$ns" 2>/dev/null || true
+  veth_namespace_down
   rm -rf "$work"
 }
 trap cleanup EXIT
@@ -60,21 +47,9 @@ trap 'exit 1' INT TERM HUP  # exit runs the EXIT trap
 # Every step is bounded, so the test can never hang.
 run() { timeout 10 "$@" || fail "'$*' failed or timed out"; }
 
-timeout 10 ip netns add "$ns" 2>"$work/err" ||
-  skip "cannot create a network namespace: $(cat "$work/err")"
-timeout 10 ip link add "$host_if" type veth peer name "$ns_if" 2>"$work/err" ||
-  skip "cannot create a veth pair: $(cat "$work/err")"
-run ip link set "$ns_if" netns "$ns"
-run ip -n "$ns" addr add 192.168.1.77/24 dev "$ns_if"
-run ip -n "$ns" link set "$ns_if" up
-run ip link set "$host_if" up
-# A veth end passes frames only once both ends are up; wait for the kernel to say so.
-for ((i = 0; i < 100; i++)); do
-  ip -o link show dev "$host_if" | grep -q 'state UP' &&
-    ip -n "$ns" -o link show dev "$ns_if" | grep -q 'state UP' && break
-  sleep 0.05
-done
-ip -o link show dev "$host_if" | grep -q 'state UP' || fail "veth $host_if did not come up"
+veth_namespace_up replay "$work"
+ns=$VETH_NS
+host_if=$VETH_HOST_IF
 
 replay=$work/replay.pcap
 run tcprewrite --fixcsum --infile="$pcap" --outfile="$replay"
