@@ -110,30 +110,20 @@ CandumpFrameSource::CandumpFrameSource(std::unique_ptr<capture::CandumpReader> r
 
 CanSourceRead CandumpFrameSource::read(std::span<can::CanFrame> out, int timeout_ms) noexcept {
   if (ended_) return {CanSourceStatus::kEnd, 0};
-  int count = 0;
-  while (count < static_cast<int>(out.size())) {
-    if (!held_) {
-      can::CanFrame frame;
-      const capture::CandumpReadStatus s = reader_->next(frame);
-      if (s != capture::CandumpReadStatus::kFrame) {
-        ended_ = true;
+  const int count = pacer_.hand_over(
+      held_, out.size(), timeout_ms,
+      [&](can::CanFrame& frame) {
+        const capture::CandumpReadStatus s = reader_->next(frame);
+        ended_ = s != capture::CandumpReadStatus::kFrame;
         failed_ = s == capture::CandumpReadStatus::kError;
-        break;
-      }
-      held_ = frame;
-    }
-    if (pacer_.until_due(held_->time_ns).count() > 0) {
-      // Hand over what is due now; otherwise sleep until the frame is due, within the timeout.
-      if (count > 0) break;
-      if (!pacer_.wait_until_due(held_->time_ns, timeout_ms)) return {CanSourceStatus::kIdle, 0};
-    }
-    out[static_cast<std::size_t>(count)] = *held_;
-    if (stamp_on_delivery_) {
-      out[static_cast<std::size_t>(count)].time_ns = detail::clock_now(CLOCK_REALTIME);
-    }
-    ++count;
-    held_.reset();
-  }
+        return !ended_;
+      },
+      [](const can::CanFrame& frame) { return frame.time_ns; },
+      [&](const can::CanFrame& frame, std::size_t i) {
+        out[i] = frame;
+        if (stamp_on_delivery_) out[i].time_ns = detail::clock_now(CLOCK_REALTIME);
+      });
+  if (count < 0) return {CanSourceStatus::kIdle, 0};
   if (count == 0 && ended_) return {CanSourceStatus::kEnd, 0};
   return {CanSourceStatus::kFrames, count};
 }

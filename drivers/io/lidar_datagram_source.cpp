@@ -59,39 +59,28 @@ PcapLidarSource::PcapLidarSource(std::unique_ptr<capture::PcapUdpReader> reader,
 LidarSourceRead PcapLidarSource::read(std::span<ReceivedDatagram> out, std::span<LidarPort> ports,
                                       int timeout_ms) noexcept {
   if (ended_) return {LidarSourceStatus::kEnd, 0};
-  int count = 0;
-  while (static_cast<std::size_t>(count) < out.size()) {
-    if (!held_) {
-      capture::CapturedDatagram d;
-      const capture::ReadStatus s = reader_->next(d);
-      if (s != capture::ReadStatus::kDatagram) {
-        ended_ = true;
+  const int count = pacer_.hand_over(
+      held_, std::min(out.size(), ports.size()), timeout_ms,
+      [&](capture::CapturedDatagram& d) {
+        const capture::ReadStatus s = reader_->next(d);
+        ended_ = s != capture::ReadStatus::kDatagram;
         failed_ = s == capture::ReadStatus::kError;
-        break;
-      }
-      held_ = d;
-    }
-    if (pacer_.until_due(held_->capture_time_ns).count() > 0) {
-      // Hand over what is due now; otherwise sleep until the datagram is due, within the timeout.
-      if (count > 0) break;
-      if (!pacer_.wait_until_due(held_->capture_time_ns, timeout_ms)) {
-        return {LidarSourceStatus::kIdle, 0};
-      }
-    }
-    ReceivedDatagram& r = out[static_cast<std::size_t>(count)];
-    const std::size_t length = std::min(held_->payload.size(), r.payload.size());
-    std::memcpy(r.payload.data(), held_->payload.data(), length);
-    r.length = static_cast<std::uint16_t>(length);
-    r.truncated = length < held_->payload.size();
-    r.receive_time_ns = held_->capture_time_ns;
-    r.kernel_timestamp = true;  // the capture's time is the kernel's receive time
-    r.source_address = 0;       // a pcap record's address is not kept by the reader
-    r.source_port = held_->src_port;
-    ports[static_cast<std::size_t>(count)] =
-        held_->dst_port == data_port_ ? LidarPort::kData : LidarPort::kPosition;
-    ++count;
-    held_.reset();
-  }
+        return !ended_;
+      },
+      [](const capture::CapturedDatagram& d) { return d.capture_time_ns; },
+      [&](const capture::CapturedDatagram& d, std::size_t i) {
+        ReceivedDatagram& r = out[i];
+        const std::size_t length = std::min(d.payload.size(), r.payload.size());
+        std::memcpy(r.payload.data(), d.payload.data(), length);
+        r.length = static_cast<std::uint16_t>(length);
+        r.truncated = length < d.payload.size();
+        r.receive_time_ns = d.capture_time_ns;
+        r.kernel_timestamp = true;  // the capture's time is the kernel's receive time
+        r.source_address = 0;       // a pcap record's address is not kept by the reader
+        r.source_port = d.src_port;
+        ports[i] = d.dst_port == data_port_ ? LidarPort::kData : LidarPort::kPosition;
+      });
+  if (count < 0) return {LidarSourceStatus::kIdle, 0};
   if (count == 0 && ended_) return {LidarSourceStatus::kEnd, 0};
   return {LidarSourceStatus::kDatagrams, count};
 }

@@ -5,6 +5,7 @@
 // rather than bursting through everything overdue. Shared by the candump and the pcap sources.
 
 #include <chrono>
+#include <cstddef>
 #include <optional>
 
 #include "core/common/time.hpp"
@@ -26,6 +27,30 @@ class ReplayPacer {
   bool wait_until_due(core::TimeNs log_time, int timeout_ms) noexcept;
 
   double speed() const noexcept { return speed_; }
+
+  // The reading loop both replays share. Reads items one ahead with `next(Item&)` (false at the
+  // capture's end) into `held`, and hands those due now to `emit(item, index)`, at most `room`;
+  // when the first is not due yet it sleeps until it is, within timeout_ms. Returns how many it
+  // emitted, or -1 when none came due within the timeout.
+  template <typename Item, typename Next, typename TimeOf, typename Emit>
+  int hand_over(std::optional<Item>& held, std::size_t room, int timeout_ms, Next next,
+                TimeOf time_of, Emit emit) noexcept {
+    std::size_t count = 0;
+    while (count < room) {
+      if (!held) {
+        Item item;
+        if (!next(item)) break;
+        held = item;
+      }
+      if (until_due(time_of(*held)).count() > 0) {
+        if (count > 0) break;  // hand over what is due now
+        if (!wait_until_due(time_of(*held), timeout_ms)) return -1;
+      }
+      emit(*held, count++);
+      held.reset();
+    }
+    return static_cast<int>(count);
+  }
 
  private:
   double speed_;
