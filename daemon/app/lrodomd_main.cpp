@@ -26,7 +26,6 @@
 #include "daemon/runtime/runtime.hpp"
 #include "daemon/runtime/sensor_watch.hpp"
 #include "daemon/runtime/thread_setup.hpp"
-#include "drivers/io/can_frame_source.hpp"
 
 namespace lrodom::daemon {
 namespace {
@@ -38,7 +37,8 @@ constexpr auto kCounterPeriod = std::chrono::seconds(1);
 double process_cpu_s() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
-  const auto s = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+  const auto s = [](const timeval& t) {
+    return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
   };
   return s(u.ru_utime) + s(u.ru_stime);
 }
@@ -102,16 +102,10 @@ int run(const CommandLine& cl) {
   sigaddset(&signals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
-  RuntimeHooks hooks;
-  if (!cl.can_from_candump.empty()) {
-    hooks.live_can_source = [&]() -> std::unique_ptr<drivers::io::CanFrameSource> {
-      return candump_replay_source(cl.can_from_candump, driver_settings_of(config.sensors), 1.0,
-                                   true);
-    };
-  }
   std::unique_ptr<Runtime> runtime;
   try {
-    runtime = std::make_unique<Runtime>(config, cl.replay, cl.tum_out, hooks);
+    runtime = std::make_unique<Runtime>(config, RuntimeInputs{cl.replay, cl.can_from_candump},
+                                        cl.tum_out);
   } catch (const ConfigError& e) {
     spdlog::error("{}: {}", cl.config_path, e.what());
     return EX_CONFIG;

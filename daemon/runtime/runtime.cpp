@@ -42,7 +42,7 @@ std::unique_ptr<drivers::io::CanFrameSource> socketcan_source(const DriverSettin
 
 }  // namespace
 
-Runtime::Runtime(const LrodomdConfig& config, const std::optional<ReplayInputs>& replay,
+Runtime::Runtime(const LrodomdConfig& config, const RuntimeInputs& inputs,
                  const std::string& tum_out, const RuntimeHooks& hooks)
     : config_(config),
       drivers_(driver_settings_of(config.sensors)),
@@ -51,6 +51,7 @@ Runtime::Runtime(const LrodomdConfig& config, const std::optional<ReplayInputs>&
       imu_ring_(config.runtime.imu_ring),
       pose_ring_(config.runtime.pose_ring) {
   check_ring_capacities(config.runtime, config.sensors, drivers_);
+  const std::optional<ReplayInputs>& replay = inputs.replay;
   const bool full_speed = replay && replay->rate == 0.0;
   CoreThreadConfig core;
   core.pipeline = config.odometry;
@@ -76,8 +77,9 @@ Runtime::Runtime(const LrodomdConfig& config, const std::optional<ReplayInputs>&
   can.watermarks_follow_clock = !replay;
   std::unique_ptr<drivers::io::CanFrameSource> can_source =
       replay                  ? candump_replay_source(replay->candump, drivers_, replay->rate)
-      : hooks.live_can_source ? hooks.live_can_source()
-                              : socketcan_source(drivers_);
+      : !inputs.can_log_as_bus.empty()
+          ? candump_replay_source(inputs.can_log_as_bus, drivers_, 1.0, true)
+          : socketcan_source(drivers_);
   can_ = std::make_unique<drivers::io::CanDriverThread>(
       can, std::move(can_source), radar_ring_, imu_ring_,
       drivers::io::CanWatermarks{&radar_watermark_, &imu_watermark_});

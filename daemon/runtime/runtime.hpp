@@ -41,12 +41,18 @@ struct ReplayInputs {
   double rate = 0.0;  // 0: as fast as the core goes; R: R times the recorded pace
 };
 
-// For tests: the core thread's allocation count (counting_operator_new.hpp's per-thread one),
-// and, live, a CAN source in place of SocketCAN (a log played as a live bus where the kernel
-// has no CAN).
+// Where the sensors' data comes from: the sockets the configuration names, or captures.
+struct RuntimeInputs {
+  std::optional<ReplayInputs> replay;
+  // Live, the CAN bus played from this candump log at its recorded pace, each frame stamped with
+  // the host time it is handed over, as a live bus stamps it (where the kernel has no SocketCAN,
+  // or to run live without the radar and the IMU); empty: SocketCAN.
+  std::string can_log_as_bus;
+};
+
+// For tests: the core thread's allocation count (counting_operator_new.hpp's per-thread one).
 struct RuntimeHooks {
   std::function<std::uint64_t()> core_allocation_counter;
-  std::function<std::unique_ptr<drivers::io::CanFrameSource>()> live_can_source;
 };
 
 struct RuntimeSummary {
@@ -62,8 +68,8 @@ class Runtime {
   // Opens the sources and preallocates every ring and buffer. Throws, naming what failed,
   // InputError (a capture), OutputError (--tum-out), std::runtime_error (a socket that cannot be
   // bound), ConfigError (a configuration the drivers cannot run).
-  Runtime(const LrodomdConfig& config, const std::optional<ReplayInputs>& replay,
-          const std::string& tum_out, const RuntimeHooks& hooks = {});
+  Runtime(const LrodomdConfig& config, const RuntimeInputs& inputs, const std::string& tum_out,
+          const RuntimeHooks& hooks = {});
   ~Runtime();
   Runtime(const Runtime&) = delete;
   Runtime& operator=(const Runtime&) = delete;

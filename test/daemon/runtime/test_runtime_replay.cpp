@@ -48,7 +48,7 @@ RuntimeSummary replay(const LrodomdConfig& config, const std::string& tum,
                       const std::string& can_log = run().file("can.log")) {
   RuntimeHooks hooks;
   hooks.core_allocation_counter = &lrodom::test::thread_allocations;
-  Runtime runtime(config, ReplayInputs{run().file("lidar.pcap"), can_log, 0.0}, tum, hooks);
+  Runtime runtime(config, {ReplayInputs{run().file("lidar.pcap"), can_log, 0.0}, ""}, tum, hooks);
   EXPECT_TRUE(runtime.start().empty());
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
   while (!runtime.replay_done() && std::chrono::steady_clock::now() < deadline) {
@@ -161,8 +161,8 @@ TEST(RuntimeReplay, RingsTooSmallForTheLookAheadAreAConfigurationError) {
   LrodomdConfig config = load_config(run().file("lrodomd.yaml"));
   config.runtime.imu_ring = 16;
   try {
-    Runtime runtime(config, ReplayInputs{run().file("lidar.pcap"), run().file("can.log"), 0.0},
-                    "");
+    const ReplayInputs replay{run().file("lidar.pcap"), run().file("can.log"), 0.0};
+    Runtime runtime(config, {replay, ""}, "");
     FAIL() << "accepted";
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()),
