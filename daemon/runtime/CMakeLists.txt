@@ -7,6 +7,7 @@ add_library(lrodom_daemon_runtime STATIC
   core_thread.cpp
   publisher_thread.cpp
   replay_sources.cpp
+  single_thread_replay.cpp
   runtime.cpp)
 target_include_directories(lrodom_daemon_runtime PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lrodom_daemon_runtime

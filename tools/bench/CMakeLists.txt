@@ -5,7 +5,6 @@ add_library(lrodom_bench STATIC
   selector_bench.cpp
   lio_bench.cpp
   scan_log.cpp
-  sensor_replay.cpp
   sensor_setup.cpp
   sim_cache.cpp)
 target_include_directories(lrodom_bench PUBLIC ${PROJECT_SOURCE_DIR})

@@ -14,7 +14,7 @@
 #include "daemon/config/lrodomd_config.hpp"
 #include "tools/bench/bench_report.hpp"
 #include "tools/bench/scan_log.hpp"
-#include "tools/bench/sensor_replay.hpp"
+#include "daemon/runtime/single_thread_replay.hpp"
 #include "tools/bench/sensor_setup.hpp"
 #include "tools/bench/sim_cache.hpp"
 #include "tools/eval/tum_trajectory.hpp"
@@ -66,7 +66,7 @@ LioFigures replay_lio(const SensorSetup& setup, const std::string& pcap, const s
                       ScanLog& log) {
   LioFigures f;
   f.method = config.method;
-  SensorReplay replay(pcap, candump, setup.drivers);
+  daemon::SingleThreadReplay replay(pcap, candump, setup.drivers);
   const auto pipeline = std::make_unique<core::OdometryPipeline>(config, setup.body_from_lidar,
                                                                  setup.body_from_radar);
   std::vector<double> times_ms;

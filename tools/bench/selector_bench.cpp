@@ -12,7 +12,7 @@
 
 #include "core/pipeline/odometry_pipeline.hpp"
 #include "tools/bench/bench_report.hpp"
-#include "tools/bench/sensor_replay.hpp"
+#include "daemon/runtime/single_thread_replay.hpp"
 #include "tools/bench/sensor_setup.hpp"
 #include "tools/bench/sim_cache.hpp"
 #include "tools/sim/labels/csv_table.hpp"
@@ -162,7 +162,7 @@ SelectorFigures evaluate_selector(const sim::Scenario& s, const std::string& dir
   }
 
   const SensorSetup setup = sensor_setup_of_run(dir);
-  SensorReplay replay(dir + "/lidar.pcap", dir + "/can.log", setup.drivers);
+  daemon::SingleThreadReplay replay(dir + "/lidar.pcap", dir + "/can.log", setup.drivers);
   // The daemon's pipeline, whole: its radar-cycle history, its ego-velocity (with the filter's
   // prior), the motion the selector is given; graded here on the selector's output.
   core::PipelineConfig pipeline_config;

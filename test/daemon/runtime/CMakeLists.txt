@@ -11,3 +11,9 @@ add_executable(test_daemon_supervision test_heartbeat_monitor.cpp test_sensor_wa
 target_link_libraries(test_daemon_supervision PRIVATE lrodom_daemon_runtime GTest::gtest_main)
 lrodom_target_warnings(test_daemon_supervision)
 gtest_discover_tests(test_daemon_supervision DISCOVERY_MODE PRE_TEST)
+
+add_executable(test_daemon_single_thread_replay test_single_thread_replay.cpp)
+target_link_libraries(test_daemon_single_thread_replay PRIVATE lrodom_daemon_runtime
+                      lrodom_sim_runner lrodom_sim_scenario lrodom_sim_labels GTest::gtest_main)
+lrodom_target_warnings(test_daemon_single_thread_replay)
+gtest_discover_tests(test_daemon_single_thread_replay DISCOVERY_MODE PRE_TEST)

@@ -1,5 +1,4 @@
-add_executable(test_tools_bench test_selector_on_sim.cpp test_sensor_setup.cpp test_sensor_replay.cpp
-                                test_lio_tunnel.cpp)
+add_executable(test_tools_bench test_selector_on_sim.cpp test_sensor_setup.cpp test_lio_tunnel.cpp)
 target_link_libraries(test_tools_bench PRIVATE lrodom_bench lrodom_sim_runner lrodom_sim_labels
                       GTest::gtest_main)
 lrodom_target_warnings(test_tools_bench)

@@ -1,11 +1,11 @@
-#include "tools/bench/sensor_replay.hpp"
+#include "daemon/runtime/single_thread_replay.hpp"
 
 #include <optional>
 #include <stdexcept>
 
 #include "daemon/runtime/replay_sources.hpp"
 
-namespace lrodom::bench {
+namespace lrodom::daemon {
 namespace {
 
 // The rings need only hold what one step of a driver can bring beyond what the merger takes:
@@ -18,9 +18,9 @@ constexpr std::size_t kImuRing = 1024;
 
 }  // namespace
 
-SensorReplay::SensorReplay(const std::string& pcap_path, const std::string& can_path,
-                           const daemon::DriverSettings& drivers)
-    : lidar_ring_(kLidarRing, [&](std::size_t) { return daemon::scan_slot_for(drivers); }),
+SingleThreadReplay::SingleThreadReplay(const std::string& pcap_path, const std::string& can_path,
+                           const DriverSettings& drivers)
+    : lidar_ring_(kLidarRing, [&](std::size_t) { return scan_slot_for(drivers); }),
       radar_ring_(kRadarRing),
       imu_ring_(kImuRing),
       merger_(drivers.scan_wait_ns) {
@@ -28,17 +28,17 @@ SensorReplay::SensorReplay(const std::string& pcap_path, const std::string& can_
   lidar.assembler = drivers.lidar;
   std::string error;
   lidar_ = drivers::io::LidarDriverThread::create(
-      lidar, daemon::pcap_replay_source(pcap_path, drivers, 0.0), lidar_ring_, error,
+      lidar, pcap_replay_source(pcap_path, drivers, 0.0), lidar_ring_, error,
       &watermark(core::InputStream::kLidar));
   if (!lidar_) throw std::runtime_error(error);
   can_ = std::make_unique<drivers::io::CanDriverThread>(
-      daemon::can_driver_config(drivers), daemon::candump_replay_source(can_path, drivers, 0.0),
+      can_driver_config(drivers), candump_replay_source(can_path, drivers, 0.0),
       radar_ring_, imu_ring_,
       drivers::io::CanWatermarks{&watermark(core::InputStream::kRadar),
                                  &watermark(core::InputStream::kImu)});
 }
 
-const core::LidarScan* SensorReplay::next() {
+const core::LidarScan* SingleThreadReplay::next() {
   using core::InputStream;
   if (holding_scan_) {
     lidar_ring_.release();
@@ -79,7 +79,7 @@ const core::LidarScan* SensorReplay::next() {
   }
 }
 
-std::array<core::StreamView, core::kInputStreams> SensorReplay::views() noexcept {
+std::array<core::StreamView, core::kInputStreams> SingleThreadReplay::views() noexcept {
   // As the core thread sees the rings (daemon/runtime/core_thread.cpp): each watermark before
   // its ring's head.
   std::array<core::StreamView, core::kInputStreams> v;
@@ -92,4 +92,4 @@ std::array<core::StreamView, core::kInputStreams> SensorReplay::views() noexcept
   return v;
 }
 
-}  // namespace lrodom::bench
+}  // namespace lrodom::daemon

@@ -1,7 +1,7 @@
 #pragma once
-// A run's captures replayed in time order in one thread, for evaluation, through the daemon's
-// own replay path without its threads: the pcap and the candump log opened as the daemon opens
-// them (daemon/runtime/replay_sources), read by the daemon's LiDAR and CAN drivers stepped in
+// A run's captures replayed in time order in one thread, for lrodom-bench and the tests, through
+// the daemon's own replay path without its threads: the pcap and the candump log opened as the
+// daemon opens them (replay_sources.hpp), read by the daemon's LiDAR and CAN drivers stepped in
 // this thread (LidarDriverThread::step, CanDriverThread::step: the same decoding, watermarks and
 // refusal of what comes behind them), into the same rings, and taken out in the input merger's
 // order as the core thread takes them. next() steps a driver only as far as the merger needs
@@ -24,13 +24,13 @@
 #include "drivers/io/can_driver_thread.hpp"
 #include "drivers/io/lidar_driver_thread.hpp"
 
-namespace lrodom::bench {
+namespace lrodom::daemon {
 
-class SensorReplay {
+class SingleThreadReplay {
  public:
-  // Throws daemon::InputError naming the file when a capture cannot be opened.
-  SensorReplay(const std::string& pcap_path, const std::string& can_path,
-               const daemon::DriverSettings& drivers);
+  // Throws InputError naming the file when a capture cannot be opened.
+  SingleThreadReplay(const std::string& pcap_path, const std::string& can_path,
+               const DriverSettings& drivers);
 
   // The next LiDAR scan, valid until the next call; nullptr after the last. Radar cycles and IMU
   // samples keep coming (to the callbacks) while the LiDAR is silent.
@@ -69,4 +69,4 @@ class SensorReplay {
   std::function<void(const core::ImuSample&)> on_imu_;
 };
 
-}  // namespace lrodom::bench
+}  // namespace lrodom::daemon

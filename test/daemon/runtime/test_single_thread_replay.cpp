@@ -1,7 +1,9 @@
 // The single-threaded replay (the daemon's drivers, stepped) against the simulator's own counts
-// of what it wrote: every IMU
-// sample and radar cycle of the log handed on, every whole scan of the pcap, all in the input
-// merger's order (time, then IMU, radar, LiDAR), with the LiDAR present and with it silent.
+// of what it wrote: every IMU sample and radar cycle of the log handed on, every whole scan of
+// the pcap, all in the input merger's order (time, then IMU, radar, LiDAR), with the LiDAR
+// present and with it silent.
+
+#include "daemon/runtime/single_thread_replay.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,12 +13,11 @@
 #include <utility>
 #include <vector>
 
+#include "daemon/config/lrodomd_config.hpp"
 #include "test/tools/sim/runner/check_scenario.hpp"
-#include "tools/bench/sensor_replay.hpp"
-#include "tools/bench/sensor_setup.hpp"
 #include "tools/sim/scenario/scenario_loader.hpp"
 
-namespace lrodom::bench {
+namespace lrodom::daemon {
 namespace {
 
 using core::InputStream;
@@ -28,8 +29,8 @@ struct Replayed {
 };
 
 Replayed replay_all(const sim::test::RunDir& run) {
-  SensorReplay replay(run.file("lidar.pcap"), run.file("can.log"),
-                      sensor_setup_of_run(run.path()).drivers);
+  SingleThreadReplay replay(run.file("lidar.pcap"), run.file("can.log"),
+                      driver_settings_of(load_config(run.file("lrodomd.yaml")).sensors));
   Replayed r;
   replay.on_imu([&](const core::ImuSample& i) {
     r.order.emplace_back(i.time_ns, InputStream::kImu);
@@ -76,7 +77,7 @@ void expect_merger_order(const std::vector<Handed>& order) {
   EXPECT_TRUE(std::is_sorted(placed.begin(), placed.end()));
 }
 
-TEST(SensorReplay, HandsOnEverythingTheSimulatorWroteInTimeOrder) {
+TEST(SingleThreadReplay, HandsOnEverythingTheSimulatorWroteInTimeOrder) {
   const auto s = sim::load_scenario("carpark", {.seed = 3, .duration_s = 8.0});
   const sim::test::RunDir run(*s);
   const Replayed r = replay_all(run);
@@ -90,7 +91,7 @@ TEST(SensorReplay, HandsOnEverythingTheSimulatorWroteInTimeOrder) {
   expect_merger_order(r.order);
 }
 
-TEST(SensorReplay, ASilentLidarHoldsNothingBack) {
+TEST(SingleThreadReplay, ASilentLidarHoldsNothingBack) {
   auto s = sim::load_scenario("carpark", {.seed = 3, .duration_s = 8.0});
   s->lidar.deleted.push_back(
       {s->start_ns + 2 * core::kNsPerSec, s->start_ns + 6 * core::kNsPerSec});
@@ -110,4 +111,4 @@ TEST(SensorReplay, ASilentLidarHoldsNothingBack) {
 }
 
 }  // namespace
-}  // namespace lrodom::bench
+}  // namespace lrodom::daemon
