@@ -19,7 +19,7 @@ constexpr std::size_t kImuRing = 1024;
 }  // namespace
 
 SingleThreadReplay::SingleThreadReplay(const std::string& pcap_path, const std::string& can_path,
-                           const DriverSettings& drivers)
+                                       const DriverSettings& drivers)
     : lidar_ring_(kLidarRing, [&](std::size_t) { return scan_slot_for(drivers); }),
       radar_ring_(kRadarRing),
       imu_ring_(kImuRing),
@@ -32,8 +32,8 @@ SingleThreadReplay::SingleThreadReplay(const std::string& pcap_path, const std::
       &watermark(core::InputStream::kLidar));
   if (!lidar_) throw std::runtime_error(error);
   can_ = std::make_unique<drivers::io::CanDriverThread>(
-      can_driver_config(drivers), candump_replay_source(can_path, drivers, 0.0),
-      radar_ring_, imu_ring_,
+      can_driver_config(drivers), candump_replay_source(can_path, drivers, 0.0), radar_ring_,
+      imu_ring_,
       drivers::io::CanWatermarks{&watermark(core::InputStream::kRadar),
                                  &watermark(core::InputStream::kImu)});
 }

@@ -30,7 +30,7 @@ class SingleThreadReplay {
  public:
   // Throws InputError naming the file when a capture cannot be opened.
   SingleThreadReplay(const std::string& pcap_path, const std::string& can_path,
-               const DriverSettings& drivers);
+                     const DriverSettings& drivers);
 
   // The next LiDAR scan, valid until the next call; nullptr after the last. Radar cycles and IMU
   // samples keep coming (to the callbacks) while the LiDAR is silent.

@@ -3,8 +3,6 @@
 // the pcap, all in the input merger's order (time, then IMU, radar, LiDAR), with the LiDAR
 // present and with it silent.
 
-#include "daemon/runtime/single_thread_replay.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,6 +12,7 @@
 #include <vector>
 
 #include "daemon/config/lrodomd_config.hpp"
+#include "daemon/runtime/single_thread_replay.hpp"
 #include "test/tools/sim/runner/check_scenario.hpp"
 #include "tools/sim/scenario/scenario_loader.hpp"
 
@@ -30,7 +29,7 @@ struct Replayed {
 
 Replayed replay_all(const sim::test::RunDir& run) {
   SingleThreadReplay replay(run.file("lidar.pcap"), run.file("can.log"),
-                      driver_settings_of(load_config(run.file("lrodomd.yaml")).sensors));
+                            driver_settings_of(load_config(run.file("lrodomd.yaml")).sensors));
   Replayed r;
   replay.on_imu([&](const core::ImuSample& i) {
     r.order.emplace_back(i.time_ns, InputStream::kImu);
