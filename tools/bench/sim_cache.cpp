@@ -54,9 +54,9 @@ SimulatedRun simulate_or_reuse(const std::string& scenario, std::optional<std::u
   run.scenario = sim::load_scenario(scenario, overrides);
   const std::string& text = run.scenario->resolved_yaml;
   char key[64];
-  std::snprintf(key, sizeof key, "-seed%llu-%016llx",
+  std::snprintf(key, sizeof key, "-seed%llu-%016llx-f%d",
                 static_cast<unsigned long long>(run.scenario->seed),
-                static_cast<unsigned long long>(fnv1a(text)));
+                static_cast<unsigned long long>(fnv1a(text)), sim::kRunFormat);
   const fs::path final_dir = fs::path(cache_root()) / (run.scenario->name + key);
   run.dir = final_dir.string();
   if (!no_cache && fs::exists(final_dir / "scenario.yaml") &&

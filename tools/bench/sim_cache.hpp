@@ -1,7 +1,8 @@
 #pragma once
 // Simulated runs for the benches, kept between invocations: a run is simulated once per resolved
 // scenario and reused while its directory holds that same scenario.yaml. The cache is keyed on
-// the scenario's text only: after a change to the simulator itself, pass no_cache (or delete the
+// the scenario's text and the simulator's run format (sim::kRunFormat, raised when the files it
+// writes change); after any other change to the simulator, pass no_cache (or delete the
 // directory) to simulate afresh.
 //
 // Cache directory: $LRODOM_SIM_CACHE, else $XDG_CACHE_HOME/lrodom-sim, else ~/.cache/lrodom-sim.

@@ -23,6 +23,11 @@
 
 namespace lrodom::sim {
 
+// What a run's files look like for a given scenario text; a cache of runs keys on it with the
+// text. Raise it whenever the simulator writes different files for the same scenario.
+// 2: lrodomd.yaml's extrinsics with every digit (were rounded to 9 decimals).
+inline constexpr int kRunFormat = 2;
+
 struct RunSummary {
   LidarPassSummary lidar;
   CanPassSummary can;

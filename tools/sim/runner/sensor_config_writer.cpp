@@ -9,8 +9,11 @@ void print_extrinsic(TextOutput& out, const Eigen::Isometry3d& sensor_to_body) {
   const Eigen::Vector3d t = sensor_to_body.translation();
   const Eigen::Quaterniond q(sensor_to_body.linear());
   out.print("    extrinsic:  # sensor -> body (IMU) frame: p_body = q * p_sensor + translation\n");
-  out.print("      translation: [%.6f, %.6f, %.6f]\n", t.x(), t.y(), t.z());
-  out.print("      rotation_wxyz: [%.9f, %.9f, %.9f, %.9f]\n", q.w(), q.x(), q.y(), q.z());
+  // Every digit a double holds: the file is the simulated mount itself, so that the daemon and
+  // the benches process a run with the mount it was made with (a quaternion rounded to 9
+  // decimals, 1e-9 rad off, moved the fusion on `tunnel` seed 1 from 0.343 to 2.558 m).
+  out.print("      translation: [%.17g, %.17g, %.17g]\n", t.x(), t.y(), t.z());
+  out.print("      rotation_wxyz: [%.17g, %.17g, %.17g, %.17g]\n", q.w(), q.x(), q.y(), q.z());
 }
 
 std::string ip_text(const Ipv4Address& ip) {
