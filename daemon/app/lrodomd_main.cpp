@@ -70,6 +70,8 @@ void report(const HeartbeatChange& c) {
   const double s = std::chrono::duration<double>(c.still_for).count();
   if (c.stalled) {
     spdlog::error("thread {} has made no progress for {:.1f} s: stalled", c.thread, s);
+  } else if (c.ended) {
+    spdlog::warn("thread {} has ended after {:.1f} s stalled", c.thread, s);
   } else {
     spdlog::warn("thread {} is making progress again (stalled {:.1f} s)", c.thread, s);
   }

@@ -37,6 +37,7 @@ void for_each_trouble_counter(const RuntimeSummary& s,
     f("can log: lines too long", r->too_long);
   }
   f("can log: could not be read to its end", s.can.source.replay_failed ? 1 : 0);
+  f("can: waits on the buses that failed", s.can.source.wait_errors);
   // Each bus under its interface's name (with one bus, plain "can").
   const auto bus_name = [&](std::size_t i) {
     return s.can_interfaces.size() > 1 && i < s.can_interfaces.size() ? s.can_interfaces[i]
@@ -56,7 +57,7 @@ void for_each_trouble_counter(const RuntimeSummary& s,
   f("can: IMU samples behind the stream's time", s.can.imu_samples_late);
   for (std::size_t i = 0; i < s.can.bus_count; ++i) {
     const drivers::io::CanBusStats& b = s.can.buses[i];
-    f(bus_name(i) + ": frames no decoder claims", b.dispatch.unclaimed_frames);
+    f(bus_name(b.bus) + ": frames no decoder claims", b.dispatch.unclaimed_frames);
     if (b.radar) f("radar: cycles dropped incomplete", b.radar->dropped.total());
     if (b.radar) f("radar: frames with a wrong length", b.radar->wrong_dlc_frames);
     if (b.imu) {

@@ -1,6 +1,7 @@
 #include "daemon/config/driver_settings.hpp"
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "daemon/config/config_error.hpp"
@@ -33,6 +34,11 @@ DriverSettings driver_settings_of(const SensorsConfig& sensors) {
 }
 
 std::vector<drivers::io::CanBusConfig> can_bus_configs(const DriverSettings& d) {
+  if (d.radar_bus >= d.can_interfaces.size() || d.imu_bus >= d.can_interfaces.size()) {
+    throw std::invalid_argument("DriverSettings: the radar's bus " + std::to_string(d.radar_bus) +
+                                " or the IMU's " + std::to_string(d.imu_bus) + " is not one of " +
+                                std::to_string(d.can_interfaces.size()));
+  }
   std::vector<drivers::io::CanBusConfig> buses(d.can_interfaces.size());
   for (std::size_t i = 0; i < buses.size(); ++i) buses[i].bus = static_cast<std::uint8_t>(i);
   buses[d.radar_bus].radar = d.radar;

@@ -24,7 +24,7 @@ struct DriverSettings {
   std::uint16_t lidar_position_port = 8308;
   // The buses the radar and the IMU are on, in CanFrame::bus order: the radar's, then the
   // IMU's if it has its own.
-  std::vector<std::string> can_interfaces;
+  std::vector<std::string> can_interfaces = {"can0"};
   std::uint8_t radar_bus = 0;
   std::uint8_t imu_bus = 0;
   drivers::smartmicro::RadarCycleConfig radar;
@@ -43,7 +43,8 @@ core::TimeNs scan_wait_for(double imu_rate_hz);
 DriverSettings driver_settings_of(const SensorsConfig& sensors);
 
 // The CAN buses as the CAN thread's dispatchers take them (each with the decoders of the sensors
-// on it) and as a candump log names them.
+// on it) and as a candump log names them. can_bus_configs throws std::invalid_argument when the
+// radar's or the IMU's bus is not among can_interfaces.
 std::vector<drivers::io::CanBusConfig> can_bus_configs(const DriverSettings& drivers);
 std::vector<drivers::capture::CandumpBus> candump_buses(const DriverSettings& drivers);
 // The CAN thread's configuration: those buses and the look-ahead of its watermarks. Whether it

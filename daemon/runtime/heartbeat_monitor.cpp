@@ -21,7 +21,7 @@ std::vector<HeartbeatChange> HeartbeatMonitor::check(std::chrono::steady_clock::
     }
     const bool stalled = !moved && !w.thread->ended() && still_for >= stall_after_;
     if (stalled != w.stalled) {
-      changes.push_back({w.thread->name(), stalled,
+      changes.push_back({w.thread->name(), stalled, !stalled && !moved,
                          std::chrono::duration_cast<std::chrono::nanoseconds>(still_for)});
       w.stalled = stalled;
     }

@@ -1,8 +1,10 @@
 #pragma once
 // The supervisor's view of the threads' heartbeats (worker_thread.hpp). A thread whose loop
-// still runs but whose heartbeat has not advanced for `stall_after` is stalled: deadlocked,
-// blocked where nothing may block, or starved of CPU by higher priorities. It is well again as
-// soon as its heartbeat moves. A loop that has ended (a replay's end, a stop) is not stalled.
+// still runs but whose heartbeat has not advanced for `stall_after` is stalled: stuck in a call
+// that does not return (a blocking system call, a lock held elsewhere, a computation that does
+// not end) or starved of CPU by higher priorities. Waiting is not stalling: every wait of the
+// loops (for room in a ring, for data) beats. A thread is well again as soon as its heartbeat
+// moves. A loop that has ended (a replay's end, a stop) is not stalled.
 // The supervisor reports the changes; part 2's watchdog is petted only while none is stalled.
 
 #include <chrono>
@@ -16,7 +18,8 @@ namespace lrodom::daemon {
 
 struct HeartbeatChange {
   std::string thread;
-  bool stalled = false;                   // it has just stalled; false: it has just recovered
+  bool stalled = false;  // it has just stalled; false: it is no longer stalled
+  bool ended = false;    // no longer stalled because its loop has ended, not because it moved
   std::chrono::nanoseconds still_for{0};  // how long its heartbeat had not moved
 };
 

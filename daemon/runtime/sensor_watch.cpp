@@ -36,7 +36,7 @@ std::vector<SensorChange> SensorWatch::check(const SensorCounts& counts,
     }
     const bool silent = !moved && !counts.ended[i] && quiet_for >= w.limit;
     if (silent != w.silent) {
-      changes.push_back({static_cast<Sensor>(i), silent,
+      changes.push_back({static_cast<Sensor>(i), silent, !silent && !moved,
                          std::chrono::duration_cast<std::chrono::nanoseconds>(quiet_for)});
       w.silent = silent;
     }
@@ -50,6 +50,10 @@ std::string describe(const SensorChange& c) {
                      : c.sensor == Sensor::kRadar ? "radar"
                                                   : "imu";
   char line[256];
+  if (c.ended) {
+    std::snprintf(line, sizeof line, "%s: its stream has ended after %.1f s of silence", name, s);
+    return line;
+  }
   if (!c.silent) {
     std::snprintf(line, sizeof line, "%s: delivering again after %.1f s of silence", name, s);
     return line;

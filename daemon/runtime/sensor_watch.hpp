@@ -20,7 +20,8 @@ inline constexpr std::size_t kSensors = 3;
 
 struct SensorChange {
   Sensor sensor = Sensor::kLidar;
-  bool silent = false;                    // it has just fallen silent; false: it is back
+  bool silent = false;  // it has just fallen silent; false: it is no longer silent
+  bool ended = false;   // no longer silent because its stream has ended, not because it is back
   std::chrono::nanoseconds quiet_for{0};  // how long it had delivered nothing
 };
 

@@ -30,6 +30,8 @@ CanDriverThread::CanDriverThread(const CanDriverConfig& config,
     }
     dispatchers_.emplace_back(bus);
     dispatcher_of_bus_[bus.bus] = &dispatchers_.back();
+    if (bus.radar) radar_bus_ = bus.bus;
+    if (bus.imu) imu_bus_ = bus.bus;
   }
   local_stats_.bus_count = dispatchers_.size();
 }
@@ -66,10 +68,10 @@ bool CanDriverThread::step(int timeout_ms) noexcept {
 
 bool CanDriverThread::read_once(int timeout_ms) noexcept {
   const CanSourceRead r = source_->read(*batch_, timeout_ms);
+  radar_bus_newest_.reset();
+  imu_bus_newest_.reset();
   for (int i = 0; i < r.count; ++i) handle((*batch_)[static_cast<std::size_t>(i)]);
-  if (r.count == 0 && config_.watermarks_follow_clock) {
-    advance_watermarks(detail::clock_now(CLOCK_REALTIME));
-  }
+  if (config_.watermarks_follow_clock) follow_buses(r.drained);
   if (r.status != CanSourceStatus::kEnd) return true;
   local_stats_.finished = true;
   if (watermarks_.radar != nullptr) watermarks_.radar->finish();
@@ -103,7 +105,32 @@ void CanDriverThread::handle(const can::CanFrame& frame) noexcept {
     case DispatchOutcome::kNothing:
       break;
   }
-  advance_watermarks(frame.time_ns);
+  if (!config_.watermarks_follow_clock) {
+    // A log holds every bus in one time order: each frame completes both streams up to it.
+    advance_watermarks(frame.time_ns);
+    return;
+  }
+  if (frame.bus == radar_bus_) radar_bus_newest_ = frame.time_ns;
+  if (frame.bus == imu_bus_) imu_bus_newest_ = frame.time_ns;
+}
+
+void CanDriverThread::follow_buses(std::uint8_t drained) noexcept {
+  // Each stream from its own bus: one socket's frames come in time order, two sockets' do not
+  // (a backlog read from one bus first would carry the other's watermark past its queued
+  // frames). A bus with nothing more waiting is complete up to now.
+  const core::TimeNs now = detail::clock_now(CLOCK_REALTIME);
+  const auto follow = [&](core::StreamWatermark* w, std::optional<std::uint8_t> bus,
+                          std::optional<core::TimeNs> newest) {
+    if (w == nullptr || !bus) return;
+    const bool bus_drained = *bus < 8 && (drained & (1u << *bus)) != 0;
+    if (bus_drained) {
+      w->advance(now - config_.watermark_lookahead_ns);
+    } else if (newest) {
+      w->advance(*newest - config_.watermark_lookahead_ns);
+    }
+  };
+  follow(watermarks_.radar, radar_bus_, radar_bus_newest_);
+  follow(watermarks_.imu, imu_bus_, imu_bus_newest_);
 }
 
 void CanDriverThread::advance_watermarks(core::TimeNs bus_time) noexcept {

@@ -36,9 +36,9 @@ struct CanDriverConfig {
   std::string thread_name = "lrodom-can";    // at most 15 characters (Linux limit)
   // A radar cycle's list is on the bus for tens of milliseconds after its measurement.
   core::TimeNs watermark_lookahead_ns = 60'000'000;
-  // Live: while the bus is quiet the watermarks follow the host clock (frames are stamped on
-  // arrival), so a silent radar or IMU holds nobody back. Off in a replay, whose times are the
-  // log's.
+  // Live: each stream's watermark follows its own bus's frames, and the host clock while that
+  // bus has nothing more waiting (frames are stamped on arrival), so a silent radar or IMU
+  // holds nobody back. Off in a replay, whose times are the log's (one order over every bus).
   bool watermarks_follow_clock = false;
 };
 
@@ -102,8 +102,10 @@ class CanDriverThread {
   bool read_once(int timeout_ms) noexcept;  // false: the source has ended
   void wind_up() noexcept;                  // the final counts
   void handle(const can::CanFrame& frame) noexcept;
-  // The log or the bus has been read up to bus_time: what is complete by then.
+  // Replay: the log has been read up to bus_time: what is complete by then.
   void advance_watermarks(core::TimeNs bus_time) noexcept;
+  // Live, after a read: each stream's watermark from its own bus (drained: CanSourceRead's).
+  void follow_buses(std::uint8_t drained) noexcept;
   enum class Push : std::uint8_t { kPushed, kDropped, kLate, kStopped };
   template <typename Ring, typename Item>
   Push push(Ring& ring, const Item& item, core::StreamWatermark* watermark) noexcept;
@@ -122,6 +124,11 @@ class CanDriverThread {
   std::unique_ptr<std::array<can::CanFrame, kMaxCanBatch>> batch_;
   CanDriverStats local_stats_;
   bool ended_ = false;  // step(): wound up
+  // The buses the radar and the IMU are on, and their newest frame in the current read (live).
+  std::optional<std::uint8_t> radar_bus_;
+  std::optional<std::uint8_t> imu_bus_;
+  std::optional<core::TimeNs> radar_bus_newest_;
+  std::optional<core::TimeNs> imu_bus_newest_;
 
   PublishedStats<CanDriverStats> published_;
   WorkerThread worker_;  // last: the thread ends before the members it uses go

@@ -2,6 +2,7 @@
 
 #include <poll.h>
 
+#include <cerrno>
 #include <ctime>
 #include <stdexcept>
 #include <thread>
@@ -9,6 +10,13 @@
 #include "drivers/io/socket_options.hpp"
 
 namespace lrodom::drivers::io {
+namespace {
+
+std::uint8_t bus_bit(const SocketCanSource& s) noexcept {
+  return static_cast<std::uint8_t>(1u << s.config().bus);
+}
+
+}  // namespace
 
 SocketCanFrameSource::SocketCanFrameSource(SocketCanSource source)
     : SocketCanFrameSource([&] {
@@ -40,24 +48,28 @@ CanSourceRead SocketCanFrameSource::read(std::span<can::CanFrame> out, int timeo
 
 CanSourceRead SocketCanFrameSource::read_one(std::span<can::CanFrame> out,
                                              int timeout_ms) noexcept {
-  const CanReceiveResult r = sources_[0].receive_batch(out, timeout_ms);
-  if (r.status == CanReceiveStatus::kOk) return {CanSourceStatus::kFrames, r.count};
+  SocketCanSource& source = sources_[0];
+  const CanReceiveResult r = source.receive_batch(out, timeout_ms);
+  const std::uint8_t drained = r.drained ? bus_bit(source) : 0;
+  if (r.status == CanReceiveStatus::kOk) return {CanSourceStatus::kFrames, r.count, drained};
   // A receive error returns at once and may persist (ENOMEM, a broken descriptor): wait out the
   // timeout so the thread never spins. Timeouts, signals and a downed interface have waited
   // already. The source counts them all.
   if (r.status == CanReceiveStatus::kError && timeout_ms > 0) {
     std::this_thread::sleep_for(std::chrono::milliseconds(timeout_ms));
   }
-  return {CanSourceStatus::kIdle, 0};
+  return {CanSourceStatus::kIdle, 0, drained};
 }
 
 CanSourceRead SocketCanFrameSource::read_several(std::span<can::CanFrame> out,
                                                  int timeout_ms) noexcept {
   std::size_t count = 0;
+  std::uint8_t drained = 0;
   bool failed = false;
   const auto take = [&](SocketCanSource& s) {
     const CanReceiveResult r = s.receive_batch(out.subspan(count), 0);
     if (r.status == CanReceiveStatus::kOk) count += static_cast<std::size_t>(r.count);
+    if (r.drained) drained |= bus_bit(s);
     failed = failed || r.status == CanReceiveStatus::kError;
   };
   // A bus that is down: a reopen attempt if its backoff allows (and its frames, if it opens).
@@ -78,10 +90,17 @@ CanSourceRead SocketCanFrameSource::read_several(std::span<can::CanFrame> out,
       std::this_thread::sleep_for(std::chrono::milliseconds(timeout_ms));
     }
     return {count > 0 ? CanSourceStatus::kFrames : CanSourceStatus::kIdle,
-            static_cast<int>(count)};
+            static_cast<int>(count), drained};
   }
   const int ready = ::poll(waiters.data(), open, count > 0 ? 0 : timeout_ms);
-  if (ready > 0) {
+  if (ready < 0 && errno != EINTR) {
+    ++wait_errors_;
+    failed = true;
+  } else if (ready >= 0) {
+    // A socket poll found with nothing to read has nothing waiting.
+    for (std::size_t w = 0; w < open; ++w) {
+      if (waiters[w].revents == 0) drained |= bus_bit(sources_[source_of[w]]);
+    }
     for (std::size_t k = 0; k < sources_.size() && count < out.size(); ++k) {
       const std::size_t i = (first_ + k) % sources_.size();
       for (std::size_t w = 0; w < open; ++w) {
@@ -90,15 +109,17 @@ CanSourceRead SocketCanFrameSource::read_several(std::span<can::CanFrame> out,
     }
     first_ = (first_ + 1) % sources_.size();
   }
-  // As with one bus: a persistent receive error must not make the thread spin.
+  // As with one bus: a persistent error must not make the thread spin.
   if (count == 0 && failed && timeout_ms > 0) {
     std::this_thread::sleep_for(std::chrono::milliseconds(timeout_ms));
   }
-  return {count > 0 ? CanSourceStatus::kFrames : CanSourceStatus::kIdle, static_cast<int>(count)};
+  return {count > 0 ? CanSourceStatus::kFrames : CanSourceStatus::kIdle, static_cast<int>(count),
+          drained};
 }
 
 void SocketCanFrameSource::copy_counters(CanSourceCounters& out) const noexcept {
   for (const SocketCanSource& s : sources_) out.sockets[s.config().bus] = s.counters();
+  out.wait_errors = wait_errors_;
 }
 
 CandumpFrameSource::CandumpFrameSource(std::unique_ptr<capture::CandumpReader> reader,
@@ -123,9 +144,13 @@ CanSourceRead CandumpFrameSource::read(std::span<can::CanFrame> out, int timeout
         out[i] = frame;
         if (stamp_on_delivery_) out[i].time_ns = detail::clock_now(CLOCK_REALTIME);
       });
-  if (count < 0) return {CanSourceStatus::kIdle, 0};
-  if (count == 0 && ended_) return {CanSourceStatus::kEnd, 0};
-  return {CanSourceStatus::kFrames, count};
+  // One stream in time order for every bus: all that is due has been handed over unless the
+  // batch filled.
+  constexpr std::uint8_t kEveryBus = 0xFF;
+  if (count < 0) return {CanSourceStatus::kIdle, 0, kEveryBus};
+  if (count == 0 && ended_) return {CanSourceStatus::kEnd, 0, kEveryBus};
+  return {CanSourceStatus::kFrames, count,
+          static_cast<std::size_t>(count) < out.size() ? kEveryBus : std::uint8_t{0}};
 }
 
 void CandumpFrameSource::copy_counters(CanSourceCounters& out) const noexcept {

@@ -24,15 +24,22 @@ enum class CanSourceStatus : std::uint8_t {
   kEnd,     // a replay reached the end of its log (or failed reading it: see the counters)
 };
 
+static_assert(can::kMaxBuses <= 8, "CanSourceRead::drained has a bit per bus");
+
 struct CanSourceRead {
   CanSourceStatus status = CanSourceStatus::kIdle;
   int count = 0;
+  // Bit b: nothing more was waiting on bus b after this read (CanReceiveResult::drained), so
+  // whatever it sends next comes after now. Live, a stream's watermark follows the clock only
+  // over a drained bus: frames of two buses are not read in time order.
+  std::uint8_t drained = 0;
 };
 
 // The source's own counters, copied into the driver's statistics.
 struct CanSourceCounters {
   // Live: each bus's socket, by CanFrame::bus.
   std::array<std::optional<SocketCanCounters>, can::kMaxBuses> sockets;
+  std::uint64_t wait_errors = 0;  // live, several buses: poll failed (each waits the timeout out)
   std::optional<capture::CandumpStats> replay;  // replay
   bool replay_failed = false;                 // the log could not be read to its end
 };
@@ -63,6 +70,7 @@ class SocketCanFrameSource final : public CanFrameSource {
 
   std::vector<SocketCanSource> sources_;
   std::size_t first_ = 0;  // the bus read first next time
+  std::uint64_t wait_errors_ = 0;
 };
 
 // Replays a candump log. speed 0 delivers frames as fast as they are read; speed 1 paces them as

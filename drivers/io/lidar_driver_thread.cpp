@@ -71,6 +71,7 @@ LidarDriverThread::LidarDriverThread(const LidarDriverConfig& config,
       sink_(*this, ring),
       assembler_(config.assembler, sink_),
       batch_(std::make_unique<std::array<ReceivedDatagram, kMaxBatch>>()),
+      last_data_ns_(detail::clock_now(CLOCK_REALTIME)),
       worker_(config.thread_name) {}
 
 LidarDriverThread::~LidarDriverThread() { stop(); }

@@ -300,7 +300,7 @@ CanReceiveResult SocketCanSource::receive_batch(std::span<can::CanFrame> out,
   const int ready = ::poll(&waiter, 1, wait_ms);
   if (ready == 0) {
     ++counters_.timeouts;
-    return {CanReceiveStatus::kTimeout, 0, 0};
+    return {CanReceiveStatus::kTimeout, 0, 0, true};
   }
   if (ready < 0) {
     const int error_number = errno;
@@ -317,7 +317,7 @@ CanReceiveResult SocketCanSource::wait_for_interface(core::TimeNs deadline_ns) n
   for (;;) {
     if (clock_now(CLOCK_MONOTONIC) >= next_reopen_ns_ && try_reopen()) return {};
     if (clock_now(CLOCK_MONOTONIC) >= deadline_ns) {
-      return {CanReceiveStatus::kInterfaceDown, 0, down_error_};
+      return {CanReceiveStatus::kInterfaceDown, 0, down_error_, true};
     }
     const core::TimeNs wake_ns = std::min(next_reopen_ns_, deadline_ns);
     const timespec wake{static_cast<std::time_t>(wake_ns / core::kNsPerSec),
@@ -364,7 +364,7 @@ CanReceiveResult SocketCanSource::go_down(int error_number) noexcept {
   fd_.reset();
   down_error_ = error_number;
   next_reopen_ns_ = clock_now(CLOCK_MONOTONIC) + backoff_.next_delay_ns();
-  return {CanReceiveStatus::kInterfaceDown, 0, error_number};
+  return {CanReceiveStatus::kInterfaceDown, 0, error_number, true};
 }
 
 CanReceiveResult SocketCanSource::read_frames(std::span<can::CanFrame> out) noexcept {
@@ -389,7 +389,7 @@ CanReceiveResult SocketCanSource::read_frames(std::span<can::CanFrame> out) noex
     const int error_number = errno;
     if (error_number == EAGAIN) {
       ++counters_.spurious_wakeups;
-      return {};
+      return {CanReceiveStatus::kOk, 0, 0, true};
     }
     if (error_number == EINTR) {
       ++counters_.interrupted;
@@ -419,7 +419,9 @@ CanReceiveResult SocketCanSource::read_frames(std::span<can::CanFrame> out) noex
   }
   counters_.frames += written;
   if (received > 0) ++counters_.batches;  // whether or not any message became a frame
-  return {CanReceiveStatus::kOk, static_cast<int>(written), 0};
+  // Fewer messages than asked for: the queue is empty now.
+  return {CanReceiveStatus::kOk, static_cast<int>(written), 0,
+          static_cast<std::size_t>(received) < wanted};
 }
 
 // Turns message `message` of the last batch, laid out as linux/can.h's struct can_frame or struct

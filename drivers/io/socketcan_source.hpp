@@ -134,6 +134,9 @@ struct CanReceiveResult {
   CanReceiveStatus status = CanReceiveStatus::kOk;
   int count = 0;         // frames written to the front of out
   int error_number = 0;  // errno for kError; for kInterfaceDown the one that closed the socket
+  // Nothing more was waiting: the queue was read to its end, nothing came within the timeout, or
+  // the interface is down. A frame still to come arrives after this read.
+  bool drained = false;
 };
 
 struct SocketCanCounters {

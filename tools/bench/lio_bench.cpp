@@ -74,8 +74,9 @@ LioFigures replay_lio(const SensorSetup& setup, const std::string& pcap, const s
   std::size_t counted_scans = 0;
 
   // IMU samples and radar cycles go to the pipeline as the log is read; add_lidar, timed, feeds
-  // them to the filter up to the scan's end. The radar's ego-velocity runs in add_radar, outside
-  // the timing (about 12 us per cycle, two cycles per scan). Allocations are counted in every
+  // them to the filter up to the scan's end. A radar cycle's ego-velocity is estimated when the
+  // filter reaches its time, in add_imu or in add_lidar (then inside the timing: about 12 us per
+  // cycle, two cycles per scan; StageTimes::radar_ns). Allocations are counted in every
   // call into the pipeline (not in the replay's own reading) once the warm-up scans are done.
   const auto counted = [&](auto&& call) {
     const bool counting = allocations && f.scans >= kWarmupScans;

@@ -67,6 +67,7 @@ TEST(HeartbeatMonitor, StillHeartbeatStallsAtTheLimitAndRecoversWhenItMoves) {
   ASSERT_EQ(changes.size(), 1u);
   EXPECT_EQ(changes[0].thread, "lrodom-core");
   EXPECT_FALSE(changes[0].stalled);
+  EXPECT_FALSE(changes[0].ended);
   EXPECT_EQ(changes[0].still_for, milliseconds(1200));
   EXPECT_TRUE(monitor.all_alive());
 
@@ -98,6 +99,7 @@ TEST(HeartbeatMonitor, StalledLoopThatEndsIsNoLongerStalled) {
   const auto changes = monitor.check(t0 + milliseconds(2200));
   ASSERT_EQ(changes.size(), 1u);
   EXPECT_FALSE(changes[0].stalled);
+  EXPECT_TRUE(changes[0].ended);  // not "progressing again"
   EXPECT_TRUE(monitor.all_alive());
 }
 

@@ -48,6 +48,7 @@ TEST(SensorWatch, QuietSensorIsSilentOnceAndBackOnce) {
   changes = watch.check(counts, t0 + milliseconds(1100));
   ASSERT_EQ(changes.size(), 1u);
   EXPECT_FALSE(changes[0].silent);
+  EXPECT_FALSE(changes[0].ended);
   EXPECT_EQ(changes[0].quiet_for, milliseconds(900));
   EXPECT_EQ(describe(changes[0]), "lidar: delivering again after 0.9 s of silence");
   EXPECT_FALSE(watch.silent(Sensor::kLidar));
@@ -65,11 +66,24 @@ TEST(SensorWatch, SilentFromTheStartAndEndedStreams) {
   EXPECT_FALSE(watch.silent(Sensor::kImu));
 }
 
+TEST(SensorWatch, SilentStreamThatEndsIsNotSaidToBeBack) {
+  const Clock::time_point t0 = Clock::now();
+  SensorWatch watch(SensorsConfig{}, t0);
+  SensorCounts counts;
+  ASSERT_EQ(watch.check(counts, t0 + milliseconds(1000)).size(), 3u);  // all silent
+  counts.ended = {true, false, false};  // the LiDAR's capture has ended
+  const auto changes = watch.check(counts, t0 + milliseconds(1200));
+  ASSERT_EQ(changes.size(), 1u);
+  EXPECT_FALSE(changes[0].silent);
+  EXPECT_TRUE(changes[0].ended);
+  EXPECT_EQ(describe(changes[0]), "lidar: its stream has ended after 1.2 s of silence");
+}
+
 TEST(SensorWatch, EachSensorSaysWhatItsSilenceCosts) {
-  EXPECT_EQ(describe({Sensor::kRadar, true, milliseconds(1500)}),
+  EXPECT_EQ(describe({Sensor::kRadar, true, false, milliseconds(1500)}),
             "radar: nothing for 1.5 s: the odometry runs on the LiDAR and the IMU alone (no radar "
             "points, no Doppler)");
-  EXPECT_EQ(describe({Sensor::kImu, true, milliseconds(500)}),
+  EXPECT_EQ(describe({Sensor::kImu, true, false, milliseconds(500)}),
             "imu: nothing for 0.5 s: the odometry has no motion between scans: its poses are not "
             "to be trusted");
 }

@@ -46,7 +46,7 @@ Replayed replay_all(const sim::test::RunDir& run) {
   for (const InputStream stream : {InputStream::kImu, InputStream::kRadar, InputStream::kLidar}) {
     EXPECT_EQ(replay.late(stream), 0u);
   }
-  // Stepped in this thread, the drivers never find a ring full (sensor_replay.cpp's sizes).
+  // Stepped in this thread, the drivers never find a ring full (single_thread_replay.cpp).
   EXPECT_EQ(replay.lidar_stats().assembler.scans_dropped, 0u);
   EXPECT_EQ(replay.can_stats().radar_scans_dropped, 0u);
   EXPECT_EQ(replay.can_stats().imu_samples_dropped, 0u);

@@ -6,6 +6,8 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <thread>
+#include <vector>
 
 #include "drivers/io/can_driver_thread.hpp"
 #include "test/drivers/io/can_test_streams.hpp"
@@ -169,6 +172,86 @@ std::array<std::uint8_t, 16> kernel_frame(const can::CanFrame& f) {
   raw[4] = f.len;
   std::memcpy(raw.data() + 8, f.data.data(), f.len);
   return raw;
+}
+
+// Reads as a live source of two buses hands them over: each read the frames given for it, and
+// which buses had nothing more waiting.
+class ScriptedBuses final : public CanFrameSource {
+ public:
+  struct Read {
+    std::vector<can::CanFrame> frames;  // at most kMaxCanBatch
+    std::uint8_t drained = 0;
+  };
+  explicit ScriptedBuses(std::vector<Read> reads) : reads_(std::move(reads)) {}
+  CanSourceRead read(std::span<can::CanFrame> out, int) noexcept override {
+    if (next_ == reads_.size()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      return {CanSourceStatus::kIdle, 0, 0};
+    }
+    const Read& r = reads_[next_++];
+    std::copy(r.frames.begin(), r.frames.end(), out.begin());
+    return {CanSourceStatus::kFrames, static_cast<int>(r.frames.size()), r.drained};
+  }
+  void copy_counters(CanSourceCounters&) const noexcept override {}
+  bool done() const { return next_ == reads_.size(); }
+
+ private:
+  std::vector<Read> reads_;
+  std::atomic<std::size_t> next_{0};
+};
+
+// Live with the radar on bus 0 and the IMU on bus 1, both with 100 ms queued (a thread started
+// late, a descheduled one): bus 0 is read first to its end. Its frames must not carry the IMU's
+// watermark past the samples still queued on bus 1.
+TEST(CanDriverThread, LiveBusesReadOneAfterTheOtherRefuseNothing) {
+  const core::TimeNs start = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                 std::chrono::system_clock::now().time_since_epoch())
+                                 .count() -
+                             core::kNsPerSec;
+  const test::MixedBus stream = test::mixed_bus(2, start);
+  std::vector<can::CanFrame> radar_frames, imu_frames;
+  for (can::CanFrame f : stream.frames) {
+    if (f.id >= 0x400) {
+      f.bus = 0;
+      radar_frames.push_back(f);
+    } else if (f.id != 0x123) {
+      f.bus = 1;
+      imu_frames.push_back(f);
+    }
+  }
+  ASSERT_LE(radar_frames.size(), kMaxCanBatch);
+  const std::size_t half = imu_frames.size() / 2;
+  std::vector<ScriptedBuses::Read> reads;
+  reads.push_back({radar_frames, 0b01});  // bus 0 read to its end; bus 1 not read yet
+  reads.push_back({{imu_frames.begin(), imu_frames.begin() + static_cast<long>(half)}, 0});
+  reads.push_back({{imu_frames.begin() + static_cast<long>(half), imu_frames.end()}, 0b11});
+  for (const auto& r : reads) ASSERT_LE(r.frames.size(), kMaxCanBatch);
+
+  CanDriverConfig config;
+  CanBusConfig radar_bus, imu_bus;
+  radar_bus.bus = 0;
+  radar_bus.radar = smartmicro::RadarCycleConfig{};
+  imu_bus.bus = 1;
+  imu_bus.imu = xsens::ImuSampleAssemblerConfig{};
+  config.buses = {radar_bus, imu_bus};
+  config.watermarks_follow_clock = true;
+  core::StreamWatermark radar_watermark, imu_watermark;
+  RadarScanRing radar(8);
+  ImuSampleRing imu(64);
+  auto source = std::make_unique<ScriptedBuses>(std::move(reads));
+  const ScriptedBuses& script = *source;
+  CanDriverThread driver(config, std::move(source), radar, imu, {&radar_watermark, &imu_watermark});
+  driver.start();
+  ASSERT_TRUE(test::wait_for([&] { return script.done(); }));
+  driver.stop();
+  const CanDriverStats s = driver.stats();
+  EXPECT_EQ(s.radar_scans, 2u);
+  EXPECT_EQ(s.imu_samples, static_cast<std::uint64_t>(stream.imu_groups));
+  EXPECT_EQ(s.radar_scans_late, 0u);
+  EXPECT_EQ(s.imu_samples_late, 0u);
+  // Both buses drained at the end: their watermarks follow the clock, past every item.
+  EXPECT_GT(imu_watermark.watermark(), start + 100 * core::kNsPerMs);
+  EXPECT_GT(radar_watermark.watermark(), start + 100 * core::kNsPerMs);
 }
 
 TEST(CanDriverThread, SocketCanReadPathThroughASocketpair) {

@@ -138,7 +138,7 @@ TEST(SocketCanFrameSource, BusThatIsDownDoesNotHoldUpTheOtherAndIsReopened) {
   ASSERT_EQ(got.size(), 1u);
   EXPECT_EQ(got[0].bus, 1);
   EXPECT_EQ(got[0].id, 0x032u);
-  EXPECT_GE(attempts, 1);
+  EXPECT_GE(attempts, 2);  // the first failed, a later one opened it
   CanSourceCounters counters;
   source.copy_counters(counters);
   EXPECT_EQ(counters.sockets[1]->reopens, 1u);

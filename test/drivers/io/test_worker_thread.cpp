@@ -18,18 +18,13 @@ namespace {
 TEST(WorkerThread, KernelSeesTheNameCutToFifteenCharacters) {
   WorkerThread worker("lrodom-a-very-long-name");
   EXPECT_EQ(worker.name(), "lrodom-a-very-l");
-  std::atomic<bool> named{false};
-  std::array<char, 16> seen{};
   worker.start([&] {
-    pthread_getname_np(pthread_self(), seen.data(), seen.size());
-    named.store(true);
     while (!worker.stop_requested()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   });
-  // The name is set just after the thread starts: read it from outside once the loop runs.
-  ASSERT_TRUE(test::wait_for([&] { return named.load(); }));
-  std::array<char, 16> outside{};
-  ASSERT_EQ(pthread_getname_np(worker.native_handle(), outside.data(), outside.size()), 0);
-  EXPECT_EQ(std::string(outside.data()), "lrodom-a-very-l");
+  // start() names the thread before it returns.
+  std::array<char, 16> name{};
+  ASSERT_EQ(pthread_getname_np(worker.native_handle(), name.data(), name.size()), 0);
+  EXPECT_EQ(std::string(name.data()), "lrodom-a-very-l");
   worker.stop();
   EXPECT_TRUE(worker.ended());
 }
