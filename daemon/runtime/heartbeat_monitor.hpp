@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "daemon/runtime/still_counter.hpp"
 #include "drivers/io/worker_thread.hpp"
 
 namespace lrodom::daemon {
@@ -40,9 +41,7 @@ class HeartbeatMonitor {
  private:
   struct Watched {
     const drivers::io::WorkerThread* thread;
-    std::uint64_t heartbeat;                      // at its last change
-    std::chrono::steady_clock::time_point moved;  // when check() last saw it change
-    bool stalled;
+    StillCounter heartbeat;
   };
   std::chrono::nanoseconds stall_after_;
   std::vector<Watched> watched_;

@@ -16,29 +16,20 @@ std::chrono::nanoseconds three_periods(double rate_hz) {
 }  // namespace
 
 SensorWatch::SensorWatch(const SensorsConfig& sensors, std::chrono::steady_clock::time_point now) {
-  watched_[static_cast<std::size_t>(Sensor::kLidar)].limit = three_periods(sensors.lidar.rpm / 60);
-  watched_[static_cast<std::size_t>(Sensor::kRadar)].limit =
-      three_periods(sensors.radar.cycle_rate_hz);
-  watched_[static_cast<std::size_t>(Sensor::kImu)].limit = three_periods(sensors.imu.rate_hz);
-  for (Watched& w : watched_) w.moved = now;
+  watched_[static_cast<std::size_t>(Sensor::kLidar)] =
+      StillCounter(three_periods(sensors.lidar.rpm / 60), 0, now);
+  watched_[static_cast<std::size_t>(Sensor::kRadar)] =
+      StillCounter(three_periods(sensors.radar.cycle_rate_hz), 0, now);
+  watched_[static_cast<std::size_t>(Sensor::kImu)] =
+      StillCounter(three_periods(sensors.imu.rate_hz), 0, now);
 }
 
 std::vector<SensorChange> SensorWatch::check(const SensorCounts& counts,
                                              std::chrono::steady_clock::time_point now) {
   std::vector<SensorChange> changes;
   for (std::size_t i = 0; i < kSensors; ++i) {
-    Watched& w = watched_[i];
-    const bool moved = counts.delivered[i] != w.delivered;
-    const auto quiet_for = now - w.moved;
-    if (moved) {
-      w.delivered = counts.delivered[i];
-      w.moved = now;
-    }
-    const bool silent = !moved && !counts.ended[i] && quiet_for >= w.limit;
-    if (silent != w.silent) {
-      changes.push_back({static_cast<Sensor>(i), silent, !silent && !moved,
-                         std::chrono::duration_cast<std::chrono::nanoseconds>(quiet_for)});
-      w.silent = silent;
+    if (const auto c = watched_[i].update(counts.delivered[i], counts.ended[i], now)) {
+      changes.push_back({static_cast<Sensor>(i), c->still, c->ended, c->still_for});
     }
   }
   return changes;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "daemon/config/sensors_config.hpp"
+#include "daemon/runtime/still_counter.hpp"
 
 namespace lrodom::daemon {
 
@@ -39,19 +40,13 @@ class SensorWatch {
   std::vector<SensorChange> check(const SensorCounts& counts,
                                   std::chrono::steady_clock::time_point now);
 
-  bool silent(Sensor s) const noexcept { return watched_[static_cast<std::size_t>(s)].silent; }
+  bool silent(Sensor s) const noexcept { return watched_[static_cast<std::size_t>(s)].still(); }
   std::chrono::nanoseconds silence_limit(Sensor s) const noexcept {
-    return watched_[static_cast<std::size_t>(s)].limit;
+    return watched_[static_cast<std::size_t>(s)].limit();
   }
 
  private:
-  struct Watched {
-    std::chrono::nanoseconds limit{0};
-    std::uint64_t delivered = 0;
-    std::chrono::steady_clock::time_point moved{};
-    bool silent = false;
-  };
-  std::array<Watched, kSensors> watched_{};
+  std::array<StillCounter, kSensors> watched_{};
 };
 
 // The log line for a change: the sensor, how long, and what it means for the odometry.
