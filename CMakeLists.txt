@@ -24,6 +24,10 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(drivers)
+# The fuzz build's targets need no DDS.
+if(NOT LRODOM_FUZZ)
+  add_subdirectory(idl)
+endif()
 add_subdirectory(daemon)
 # The fuzz build needs only the libraries its targets link.
 if(NOT LRODOM_FUZZ)

@@ -1,6 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# test/support/loopback_dds.hpp: the loopback-only Cyclone DDS configuration every DDS test uses.
+add_compile_definitions(LRODOM_CYCLONE_XML="${PROJECT_SOURCE_DIR}/config/cyclonedds.xml")
+
 add_subdirectory(core/common)
 add_subdirectory(core/radar)
 add_subdirectory(core/fusion)
@@ -15,6 +18,7 @@ add_subdirectory(drivers/xsens)
 add_subdirectory(drivers/socketcan)
 add_subdirectory(drivers/io)
 add_subdirectory(daemon/config)
+add_subdirectory(daemon/dds)
 add_subdirectory(daemon/runtime)
 add_subdirectory(daemon/app)
 add_subdirectory(tools)

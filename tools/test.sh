@@ -10,6 +10,11 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/tools/setup.sh"
 
+# Every DDS program the tests start runs on loopback only (DESIGN.md). The DDS tests set this
+# themselves, each with a Discovery Tag of its own; this covers any program they start besides.
+export CYCLONEDDS_URI="file://$root/config/cyclonedds.xml"
+export LRODOM_DDS_TAG="lrodom-tests-$$"
+
 jobs=$(nproc)
 fuzz_seconds=${LRODOM_FUZZ_SECONDS:-20}
 launcher=()

@@ -7,14 +7,16 @@ namespace lrodom::daemon {
 
 const char* const kUsage =
     "usage: lrodomd --config FILE [--replay-pcap P --replay-candump L [--rate max|R]]\n"
-    "               [--tum-out F] [--log-level trace|debug|info|warn|error]\n"
-    "               [--can-from-candump L]\n"
+    "               [--wait-for-readers N] [--tum-out F]\n"
+    "               [--log-level trace|debug|info|warn|error] [--can-from-candump L]\n"
     "       lrodomd --check-config FILE\n"
     "\n"
     "Live, the LiDAR comes from UDP and the radar and the IMU from SocketCAN as FILE's sensors:\n"
     "section says. With --replay-pcap and --replay-candump the captures go through the same\n"
     "threads: --rate max (the default) as fast as the core goes, nothing dropped; --rate R at R\n"
-    "times the recorded pace (1.0: as live). --tum-out writes every pose as a TUM line, flushed.\n"
+    "times the recorded pace (1.0: as live); --wait-for-readers N starts it once N DDS readers of\n"
+    "its topics (all together) have matched, so they miss nothing. --tum-out writes every pose\n"
+    "as a TUM line, flushed. The poses go on DDS as the config's dds: section says.\n"
     "--can-from-candump L (live only): the CAN bus played from a candump log at its recorded pace,\n"
     "each frame stamped on arrival as SocketCAN would, for hosts without SocketCAN and for tests;\n"
     "the LiDAR stays live.\n"
@@ -22,6 +24,15 @@ const char* const kUsage =
     "read, 69 a socket cannot be opened, 73 an output cannot be created, 78 a bad configuration.\n";
 
 namespace {
+
+std::uint32_t parse_readers(const std::string& text) {
+  std::uint32_t n = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), n);
+  if (ec != std::errc() || end != text.data() + text.size() || n < 1 || n > 64) {
+    throw std::invalid_argument("--wait-for-readers: " + text + " is not a number in [1, 64]");
+  }
+  return n;
+}
 
 double parse_rate(const std::string& text) {
   if (text == "max") return 0.0;
@@ -60,6 +71,8 @@ CommandLine parse_command_line(const std::vector<std::string>& args) {
       candump = value();
     } else if (a == "--rate") {
       rate = parse_rate(value());
+    } else if (a == "--wait-for-readers") {
+      c.wait_for_readers = parse_readers(value());
     } else if (a == "--can-from-candump") {
       c.can_from_candump = value();
     } else if (a == "--tum-out") {
@@ -80,6 +93,9 @@ CommandLine parse_command_line(const std::vector<std::string>& args) {
   }
   if (!pcap.empty()) c.replay = ReplayInputs{pcap, candump, rate.value_or(0.0)};
   if (rate && !c.replay) throw std::invalid_argument("--rate applies to a replay only");
+  if (c.wait_for_readers > 0 && !c.replay) {
+    throw std::invalid_argument("--wait-for-readers applies to a replay only");
+  }
   if (!c.can_from_candump.empty() && c.replay) {
     throw std::invalid_argument("--can-from-candump is for a live run (a replay has its log)");
   }

@@ -1,6 +1,7 @@
 #pragma once
 // lrodomd's command line.
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@ struct CommandLine {
   std::optional<ReplayInputs> replay;   // --replay-pcap and --replay-candump, with --rate
   std::string tum_out;                  // --tum-out F
   std::string can_from_candump;         // live: --can-from-candump L, the bus played from a log
+  std::uint32_t wait_for_readers = 0;   // replay: --wait-for-readers N DDS readers first
   std::optional<LogLevel> log_level;    // --log-level, over the config's
   bool help = false;
 };

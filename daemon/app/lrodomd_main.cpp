@@ -43,6 +43,23 @@ double process_cpu_s() {
   return s(u.ru_utime) + s(u.ru_stime);
 }
 
+// Until `n` readers of its topics have matched, or a signal; false on the signal.
+bool wait_for_readers(const DdsOutput& dds, std::uint32_t n, const sigset_t& signals) {
+  auto next_note = std::chrono::steady_clock::now();
+  for (;;) {
+    const std::uint32_t matched = dds.matched_readers();
+    if (matched >= n) return true;
+    if (std::chrono::steady_clock::now() >= next_note) {
+      spdlog::info("waiting for {} DDS reader{} ({} matched)", n,
+                   n == 1 ? "" : "s", matched);
+      next_note += std::chrono::seconds(5);
+    }
+    timespec wait{0, std::chrono::nanoseconds(std::chrono::milliseconds(20)).count()};
+    const int sig = sigtimedwait(&signals, nullptr, &wait);
+    if (sig == SIGINT || sig == SIGTERM) return false;
+  }
+}
+
 void report(const RuntimeSummary& s, double wall_s, double cpu_s) {
   const CoreStats& c = s.core;
   const double span_s = c.scans > 1 ? 1e-9 * static_cast<double>(c.last_scan_ns - c.first_scan_ns)
@@ -55,6 +72,13 @@ void report(const RuntimeSummary& s, double wall_s, double cpu_s) {
   spdlog::info("core time per scan: median {:.2f} ms, p99 {:.2f} ms, max {:.2f} ms; {} over the "
                "budget",
                c.scan_ms_p50, c.scan_ms_p99, c.scan_ms_max, c.overruns);
+  if (s.dds_enabled) {
+    const DdsOutputStats& d = s.publisher.dds;
+    spdlog::info("DDS: {} odometry and {} tf samples written, {} refused; {}", d.odometry_written,
+                 d.transforms_written, d.write_errors,
+                 s.dds_acknowledged ? "every reader acknowledged them"
+                                    : "some reader had not acknowledged them all by the end");
+  }
   spdlog::info("CPU: {:.2f} s over {:.1f} s running, {:.1f} % of one core (every thread)", cpu_s,
                wall_s, wall_s > 0.0 ? 100.0 * cpu_s / wall_s : 0.0);
 }
@@ -120,6 +144,17 @@ int run(const CommandLine& cl) {
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return EX_UNAVAILABLE;
+  }
+  if (const DdsOutput* dds = runtime->dds()) {
+    spdlog::info("DDS: domain {}, configured by {}", dds->participant().domain_id(),
+                 dds->participant().configuration());
+  }
+  if (cl.wait_for_readers > 0) {
+    if (runtime->dds() == nullptr) {
+      spdlog::error("--wait-for-readers: {} turns DDS off (dds.enabled: false)", cl.config_path);
+      return EX_USAGE;
+    }
+    if (!wait_for_readers(*runtime->dds(), cl.wait_for_readers, signals)) return EX_OK;
   }
   if (config.runtime.lock_memory) {
     if (const std::string w = lock_memory(); !w.empty()) spdlog::warn("{}", w);

@@ -9,6 +9,7 @@ add_library(lrodom_daemon_config STATIC
   sensors_config.cpp
   odometry_config.cpp
   runtime_config.cpp
+  dds_config.cpp
   driver_settings.cpp
   lrodomd_config.cpp)
 target_include_directories(lrodom_daemon_config PUBLIC ${PROJECT_SOURCE_DIR})

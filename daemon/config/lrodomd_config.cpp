@@ -26,6 +26,8 @@ LrodomdConfig read_document(YAML::Node root, const std::string& name) {
   c.runtime = read_runtime(runtime);
   YamlMap logging = top.map("logging");
   c.logging = read_logging(logging);
+  YamlMap dds = top.map("dds");
+  c.dds = read_dds(dds);
   top.finish();
   c.resolved = root;
   return c;

@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/pipeline/odometry_pipeline.hpp"
+#include "daemon/config/dds_config.hpp"
 #include "daemon/config/runtime_config.hpp"
 #include "daemon/config/sensors_config.hpp"
 
@@ -18,6 +19,7 @@ struct LrodomdConfig {
   core::PipelineConfig odometry;
   RuntimeConfig runtime;
   LoggingConfig logging;
+  DdsConfig dds;
   // The document with every default written in: what the daemon runs with, key by key.
   YAML::Node resolved;
 };

@@ -11,5 +11,5 @@ add_library(lrodom_daemon_runtime STATIC
   runtime.cpp)
 target_include_directories(lrodom_daemon_runtime PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lrodom_daemon_runtime
-  PUBLIC lrodom_daemon_config lrodom_core_pipeline lrodom_drivers_io lrodom_eval Threads::Threads)
+  PUBLIC lrodom_daemon_config lrodom_daemon_dds lrodom_core_pipeline lrodom_drivers_io lrodom_eval Threads::Threads)
 lrodom_target_warnings(lrodom_daemon_runtime)

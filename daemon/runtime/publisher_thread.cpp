@@ -14,9 +14,9 @@ constexpr std::chrono::milliseconds kIdleWait{2};
 
 }  // namespace
 
-PublisherThread::PublisherThread(PoseRing& poses, const CoreThread& core,
+PublisherThread::PublisherThread(PoseRing& poses, const CoreThread& core, DdsOutput* dds,
                                  const std::string& tum_path)
-    : poses_(poses), core_(core) {
+    : poses_(poses), core_(core), dds_(dds) {
   if (tum_path.empty()) return;
   tum_.open(tum_path, std::ios::out | std::ios::trunc);
   if (!tum_) throw std::runtime_error(tum_path + ": cannot be written");
@@ -54,6 +54,7 @@ void PublisherThread::run() noexcept {
 
 void PublisherThread::publish(const core::LioOutput& out) noexcept {
   ++local_stats_.outputs;
+  if (dds_ != nullptr) dds_->publish(out, local_stats_.dds);
   if (!writing_tum_ || !out.valid) return;
   eval::write_tum_pose(tum_, {out.time_ns, out.position, out.orientation});
   // Flushed per pose: a run stopped at any moment leaves whole lines.

@@ -1,14 +1,15 @@
 #pragma once
-// The publisher thread: takes every output the core hands on and passes it on. Today the one
-// output is --tum-out, a TUM trajectory of the valid poses, each line flushed as written so a
-// stopped run leaves a whole file; DDS comes with part 2. The only thread that may allocate
-// while running (file buffers here, dds_write later).
+// The publisher thread: takes every output the core hands on and passes it on: to DDS (the
+// odometry and tf, dds_output.hpp) and to --tum-out, a TUM trajectory of the valid poses, each
+// line flushed as written so a stopped run leaves a whole file. The only thread that calls
+// dds_write, and the only one that may allocate while running (Cyclone's buffers, the file's).
 //
 // It ends once the core has finished and the ring is empty, or at stop().
 
 #include <fstream>
 #include <string>
 
+#include "daemon/dds/dds_output.hpp"
 #include "daemon/runtime/core_thread.hpp"
 #include "drivers/io/published_stats.hpp"
 #include "drivers/io/worker_thread.hpp"
@@ -19,13 +20,16 @@ struct PublisherStats {
   std::uint64_t outputs = 0;      // taken from the ring
   std::uint64_t poses_written = 0;  // valid ones, to --tum-out
   std::uint64_t write_errors = 0;   // the file could not be written (disk full): counted, kept on
+  DdsOutputStats dds;
   bool stopped = false;
 };
 
 class PublisherThread {
  public:
-  // `tum_path` empty: no file. Throws std::runtime_error when it cannot be created.
-  PublisherThread(PoseRing& poses, const CoreThread& core, const std::string& tum_path);
+  // `dds` null: no DDS output; `tum_path` empty: no file. Throws std::runtime_error when the
+  // file cannot be created.
+  PublisherThread(PoseRing& poses, const CoreThread& core, DdsOutput* dds,
+                  const std::string& tum_path);
   ~PublisherThread();
   PublisherThread(const PublisherThread&) = delete;
   PublisherThread& operator=(const PublisherThread&) = delete;
@@ -44,6 +48,7 @@ class PublisherThread {
 
   PoseRing& poses_;
   const CoreThread& core_;
+  DdsOutput* dds_;
   std::ofstream tum_;
   bool writing_tum_ = false;
   PublisherStats local_stats_;

@@ -45,6 +45,7 @@ std::unique_ptr<drivers::io::CanFrameSource> socketcan_source(const DriverSettin
 Runtime::Runtime(const LrodomdConfig& config, const RuntimeInputs& inputs,
                  const std::string& tum_out, const RuntimeHooks& hooks)
     : config_(config),
+      dds_(config.dds.enabled ? std::make_unique<DdsOutput>(config.dds) : nullptr),
       drivers_(driver_settings_of(config.sensors)),
       lidar_ring_(config.runtime.lidar_ring, [&](std::size_t) { return scan_slot_for(drivers_); }),
       radar_ring_(config.runtime.radar_ring),
@@ -67,7 +68,7 @@ Runtime::Runtime(const LrodomdConfig& config, const RuntimeInputs& inputs,
                  imu_watermark_},
       pose_ring_);
   try {
-    publisher_ = std::make_unique<PublisherThread>(pose_ring_, *core_, tum_out);
+    publisher_ = std::make_unique<PublisherThread>(pose_ring_, *core_, dds_.get(), tum_out);
   } catch (const std::runtime_error& e) {
     throw OutputError(e.what());
   }
@@ -129,11 +130,12 @@ void Runtime::shutdown() {
   imu_watermark_.finish();
   core_->join();
   publisher_->join();
+  if (dds_) dds_acknowledged_ = dds_->wait_for_acknowledgements(kAcknowledgementWait);
 }
 
 RuntimeSummary Runtime::summary() const {
   return {lidar_->stats(), can_->stats(), drivers_.can_interfaces, core_->stats(),
-          publisher_->stats()};
+          publisher_->stats(), dds_ != nullptr, dds_acknowledged_};
 }
 
 }  // namespace lrodom::daemon

@@ -61,13 +61,19 @@ struct RuntimeSummary {
   std::vector<std::string> can_interfaces;  // by CanFrame::bus
   CoreStats core;
   PublisherStats publisher;
+  bool dds_enabled = false;
+  bool dds_acknowledged = true;  // every DDS reader acknowledged every sample at shutdown
 };
+
+// What shutdown() gives DDS readers to acknowledge the last samples: a reader keeping up needs
+// milliseconds, and systemd's stop must end within 2 s.
+inline constexpr dds_duration_t kAcknowledgementWait = DDS_MSECS(1000);
 
 class Runtime {
  public:
-  // Opens the sources and preallocates every ring and buffer. Throws, naming what failed,
-  // InputError (a capture), OutputError (--tum-out), std::runtime_error (a socket that cannot be
-  // bound), ConfigError (a configuration the drivers cannot run).
+  // Joins DDS, opens the sources and preallocates every ring and buffer. Throws, naming what
+  // failed, InputError (a capture), OutputError (--tum-out), DdsError (DDS), std::runtime_error
+  // (a socket that cannot be bound), ConfigError (a configuration the drivers cannot run).
   Runtime(const LrodomdConfig& config, const RuntimeInputs& inputs, const std::string& tum_out,
           const RuntimeHooks& hooks = {});
   ~Runtime();
@@ -81,13 +87,17 @@ class Runtime {
   std::vector<const drivers::io::WorkerThread*> workers();
   // The core has used every input of a replay (both captures read to their ends).
   bool replay_done() const noexcept { return core_->finished(); }
-  // Stops the drivers, lets the core use what they delivered, drains the publisher. Idempotent.
+  // Stops the drivers, lets the core use what they delivered, drains the publisher and waits (at
+  // most kAcknowledgementWait) for DDS readers to acknowledge the last samples. Idempotent.
   void shutdown();
+  // The DDS output; null when the configuration turns it off.
+  const DdsOutput* dds() const noexcept { return dds_.get(); }
 
   RuntimeSummary summary() const;
 
  private:
   LrodomdConfig config_;
+  std::unique_ptr<DdsOutput> dds_;  // first: DESIGN.md's start-up order
   DriverSettings drivers_;
   drivers::io::LidarScanRing lidar_ring_;
   drivers::io::RadarScanRing radar_ring_;
@@ -101,6 +111,7 @@ class Runtime {
   std::unique_ptr<drivers::io::CanDriverThread> can_;
   std::unique_ptr<drivers::io::LidarDriverThread> lidar_;
   bool shut_down_ = false;
+  bool dds_acknowledged_ = true;
 };
 
 }  // namespace lrodom::daemon

@@ -5,3 +5,4 @@ gtest_discover_tests(test_tools DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${PROJ
 add_subdirectory(sim)
 add_subdirectory(bench)
 add_subdirectory(eval)
+add_subdirectory(echo)

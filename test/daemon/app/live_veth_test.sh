@@ -18,6 +18,10 @@ for tool in ip tcpreplay timeout; do
   command -v "$tool" >/dev/null || skip "$tool not found (packages iproute2, tcpreplay, coreutils)"
 done
 
+# lrodomd publishes on DDS: loopback only (the namespace's own lo), a Discovery Tag of its own.
+export CYCLONEDDS_URI="file://$(cd "$(dirname "${BASH_SOURCE[0]}")/../../.." && pwd)/config/cyclonedds.xml"
+export LRODOM_DDS_TAG="lrodom-live-veth-$$"
+
 work=$(mktemp -d)
 daemon_pid=""
 cleanup() {

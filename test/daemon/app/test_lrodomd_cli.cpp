@@ -17,11 +17,15 @@
 
 #include "test/daemon/app/child_process.hpp"
 #include "test/support/has_text.hpp"
+#include "test/support/loopback_dds.hpp"
 #include "test/tools/sim/runner/check_scenario.hpp"
 #include "tools/sim/scenario/scenario_loader.hpp"
 
 namespace lrodom::daemon {
 namespace {
+
+// lrodomd publishes on DDS: loopback only, this process's own Discovery Tag, from the start.
+[[maybe_unused]] const std::string& kDdsTag = lrodom::test::use_loopback_dds();
 
 using std::chrono::seconds;
 using test::ChildProcess;

@@ -3,6 +3,7 @@ add_executable(test_daemon_config
   test_sensors_config.cpp
   test_odometry_config.cpp
   test_runtime_config.cpp
+  test_dds_config.cpp
   test_driver_settings.cpp
   test_lrodomd_yaml.cpp)
 target_link_libraries(test_daemon_config PRIVATE lrodom_daemon_config GTest::gtest_main)

@@ -19,12 +19,16 @@
 #include "daemon/config/lrodomd_config.hpp"
 #include "daemon/runtime/runtime.hpp"
 #include "test/support/counting_operator_new.hpp"
+#include "test/support/loopback_dds.hpp"
 #include "test/tools/sim/runner/check_scenario.hpp"
 #include "tools/bench/lio_bench.hpp"
 #include "tools/sim/scenario/scenario_loader.hpp"
 
 namespace lrodom::daemon {
 namespace {
+
+// lrodomd publishes on DDS: loopback only, this process's own Discovery Tag, from the start.
+[[maybe_unused]] const std::string& kDdsTag = lrodom::test::use_loopback_dds();
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path);

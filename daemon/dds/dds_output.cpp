@@ -1,0 +1,72 @@
+#include "daemon/dds/dds_output.hpp"
+
+#include "daemon/dds/ros_messages.hpp"
+#include "daemon/dds/ros_qos.hpp"
+#include "daemon/dds/ros_topics.hpp"
+
+namespace lrodom::daemon {
+namespace {
+
+dds_entity_t create_writer(dds_entity_t participant, const dds_topic_descriptor_t& type,
+                           const char* name, const Qos& qos) {
+  const dds_entity_t topic = check_dds(dds_create_topic(participant, &type, name, qos.get(), nullptr),
+                                       std::string("DDS topic ") + name);
+  return check_dds(dds_create_writer(participant, topic, qos.get(), nullptr),
+                   std::string("DDS writer on ") + name);
+}
+
+// The messages only read their strings: pointing them at the configuration's is safe.
+char* text(std::string& s) noexcept { return s.data(); }
+
+}  // namespace
+
+DdsOutput::DdsOutput(const DdsConfig& config) : config_(config), participant_(config_) {
+  odometry_writer_ = create_writer(participant_.handle(), nav_msgs_msg_dds__Odometry__desc,
+                                   kOdometryTopic, ros_default_qos());
+  tf_writer_ = create_writer(participant_.handle(), tf2_msgs_msg_dds__TFMessage__desc, kTfTopic,
+                             ros_tf_qos());
+  odometry_.header_.frame_id_ = text(config_.odom_frame);
+  odometry_.child_frame_id_ = text(config_.base_frame);
+  transform_.header_.frame_id_ = text(config_.odom_frame);
+  transform_.child_frame_id_ = text(config_.base_frame);
+  tf_.transforms_._maximum = 1;
+  tf_.transforms_._length = 1;
+  tf_.transforms_._buffer = &transform_;
+  tf_.transforms_._release = false;
+}
+
+void DdsOutput::publish(const core::LioOutput& out, DdsOutputStats& stats) noexcept {
+  if (!out.valid) return;
+  fill_odometry(out, odometry_);
+  if (dds_write(odometry_writer_, &odometry_) == DDS_RETCODE_OK) {
+    ++stats.odometry_written;
+  } else {
+    ++stats.write_errors;
+  }
+  fill_transform(out, transform_);
+  if (dds_write(tf_writer_, &tf_) == DDS_RETCODE_OK) {
+    ++stats.transforms_written;
+  } else {
+    ++stats.write_errors;
+  }
+}
+
+std::uint32_t DdsOutput::matched_readers() const {
+  std::uint32_t n = 0;
+  for (const dds_entity_t w : {odometry_writer_, tf_writer_}) {
+    dds_publication_matched_status_t s{};
+    check_dds(dds_get_publication_matched_status(w, &s), "matched DDS readers");
+    n += s.current_count;
+  }
+  return n;
+}
+
+bool DdsOutput::wait_for_acknowledgements(dds_duration_t timeout) const {
+  // Both writers share the deadline: the odometry first, then what is left for tf.
+  const dds_time_t deadline = dds_time() + timeout;
+  if (dds_wait_for_acks(odometry_writer_, timeout) != DDS_RETCODE_OK) return false;
+  const dds_duration_t left = deadline - dds_time();
+  return dds_wait_for_acks(tf_writer_, left > 0 ? left : 0) == DDS_RETCODE_OK;
+}
+
+}  // namespace lrodom::daemon

@@ -1,0 +1,54 @@
+#pragma once
+// lrodomd's DDS writers: every scan's odometry on rt/lrodom/odometry and its odom -> base_link
+// transform on rt/tf, with ROS 2's QoS for each (ros_qos.hpp). Created at start-up, before the
+// threads; after that only the publisher thread uses them (dds_write is its job alone). The
+// messages are built in place in members whose frame-id strings point at the configuration's,
+// so writing allocates nothing of lrodom's (Cyclone serialises into its own buffers).
+
+#include <cstdint>
+#include <string>
+
+#include "core/lio/lio_output.hpp"
+#include "daemon/config/dds_config.hpp"
+#include "daemon/dds/dds_participant.hpp"
+#include "idl/nav_msgs.h"
+#include "idl/tf2_msgs.h"
+
+namespace lrodom::daemon {
+
+struct DdsOutputStats {
+  std::uint64_t odometry_written = 0;
+  std::uint64_t transforms_written = 0;
+  std::uint64_t write_errors = 0;  // dds_write refused a sample (counted; the next one is tried)
+};
+
+class DdsOutput {
+ public:
+  // Joins the domain and creates the topics and writers. Throws DdsError naming what failed.
+  explicit DdsOutput(const DdsConfig& config);
+  DdsOutput(const DdsOutput&) = delete;
+  DdsOutput& operator=(const DdsOutput&) = delete;
+
+  // The odometry and its transform, for a valid output (an initialising filter has no pose).
+  void publish(const core::LioOutput& out, DdsOutputStats& stats) noexcept;
+
+  // How many readers its writers have matched, all topics together (a replay can wait for its
+  // subscribers).
+  std::uint32_t matched_readers() const;
+  // Waits until every matched reader has acknowledged what was written, at most `timeout`;
+  // false if some had not by then.
+  bool wait_for_acknowledgements(dds_duration_t timeout) const;
+
+  const DdsParticipant& participant() const noexcept { return participant_; }
+
+ private:
+  DdsConfig config_;  // owns the frame ids the messages point at
+  DdsParticipant participant_;
+  dds_entity_t odometry_writer_ = 0;
+  dds_entity_t tf_writer_ = 0;
+  nav_msgs_msg_dds__Odometry_ odometry_{};
+  geometry_msgs_msg_dds__TransformStamped_ transform_{};
+  tf2_msgs_msg_dds__TFMessage_ tf_{};
+};
+
+}  // namespace lrodom::daemon

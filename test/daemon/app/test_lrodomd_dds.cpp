@@ -1,0 +1,104 @@
+// What a DDS subscriber of lrodomd really receives: lrodom-echo, a separate program on loopback,
+// subscribes to the odometry and to tf during a replay at real-time rate and records what
+// arrives; every pose lrodomd wrote to --tum-out arrives on both, none lost, in order, with the
+// same numbers. lrodom-echo's own exits: --count, and a timeout with nothing received.
+
+#include <gtest/gtest.h>
+#include <sysexits.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "test/daemon/app/child_process.hpp"
+#include "test/support/has_text.hpp"
+#include "test/support/loopback_dds.hpp"
+#include "test/tools/sim/runner/check_scenario.hpp"
+#include "tools/eval/tum_trajectory.hpp"
+#include "tools/sim/scenario/scenario_loader.hpp"
+
+namespace lrodom::daemon {
+namespace {
+
+using lrodom::test::ChildProcess;
+using lrodom::test::has;
+using std::chrono::seconds;
+
+std::string temp(const std::string& name) {
+  return ::testing::TempDir() + "lrodomd-dds-" + name + "-" + std::to_string(::getpid());
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// 12 s of `carpark`.
+const sim::test::RunDir& run() {
+  static const auto scenario = sim::load_scenario("carpark", {.seed = 2, .duration_s = 12.0});
+  static const sim::test::RunDir dir(*scenario);
+  return dir;
+}
+
+TEST(LrodomdDds, SubscribersReceiveEveryPoseOfAPacedReplayInOrder) {
+  lrodom::test::use_loopback_dds();
+  const std::string daemon_tum = temp("daemon.tum");
+  const std::string odometry_tum = temp("odometry.tum");
+  const std::string tf_tum = temp("tf.tum");
+  // The subscribers first; the replay starts once both have matched, so they can miss nothing.
+  ChildProcess odometry(LRODOM_ECHO_PATH, {"--timeout", "5", "--tum", odometry_tum},
+                        temp("odometry.out"));
+  ChildProcess tf(LRODOM_ECHO_PATH, {"--topic", "tf", "--timeout", "5", "--tum", tf_tum},
+                  temp("tf.out"));
+  ChildProcess daemon(LRODOMD_PATH,
+                      {"--config", run().file("lrodomd.yaml"), "--replay-pcap",
+                       run().file("lidar.pcap"), "--replay-candump", run().file("can.log"),
+                       "--rate", "1.0", "--wait-for-readers", "2", "--tum-out", daemon_tum},
+                      temp("daemon.out"));
+  ASSERT_TRUE(odometry.spawned() && tf.spawned() && daemon.spawned());
+  ASSERT_EQ(daemon.wait_for(seconds(120)), 0) << daemon.output();
+  EXPECT_TRUE(has(daemon.output(), "every reader acknowledged them")) << daemon.output();
+  ASSERT_EQ(odometry.wait_for(seconds(30)), 0) << odometry.output();
+  ASSERT_EQ(tf.wait_for(seconds(30)), 0) << tf.output();
+
+  const std::string written = read_file(daemon_tum);
+  const eval::Trajectory poses = eval::read_tum_file(daemon_tum);  // strict: times increase
+  ASSERT_GT(poses.size(), 80u);  // 12 s at 10 Hz, less the start-up
+  // The same text: the same stamps to the nanosecond and the same doubles, in the same order.
+  EXPECT_EQ(read_file(odometry_tum), written);
+  EXPECT_EQ(read_file(tf_tum), written);
+  EXPECT_TRUE(has(odometry.output(), std::to_string(poses.size()) + " samples on rt/lrodom/odometry"))
+      << odometry.output();
+  // Printed as ros2 topic echo prints it.
+  EXPECT_TRUE(has(odometry.output(), "  frame_id: odom\nchild_frame_id: base_link\npose:\n"));
+  for (const std::string& f : {daemon_tum, odometry_tum, tf_tum}) std::remove(f.c_str());
+}
+
+TEST(LrodomdDds, EchoStopsAtItsCountAndSaysWhenNothingCame) {
+  lrodom::test::use_loopback_dds();
+  ChildProcess nothing(LRODOM_ECHO_PATH, {"--timeout", "0.5"}, temp("nothing.out"));
+  EXPECT_EQ(nothing.wait_for(seconds(30)), 1);
+  EXPECT_TRUE(has(nothing.output(), "0 samples on rt/lrodom/odometry")) << nothing.output();
+  EXPECT_TRUE(has(nothing.output(), "timed out")) << nothing.output();
+
+  ChildProcess bad(LRODOM_ECHO_PATH, {"--topic", "odom"}, temp("bad.out"));
+  EXPECT_EQ(bad.wait_for(seconds(30)), EX_USAGE);
+  EXPECT_TRUE(has(bad.output(), "--topic: odom is not odometry, tf or imu_rate_pose"));
+
+  ChildProcess three(LRODOM_ECHO_PATH, {"--count", "3", "--timeout", "20"}, temp("three.out"));
+  ChildProcess daemon(LRODOMD_PATH,
+                      {"--config", run().file("lrodomd.yaml"), "--replay-pcap",
+                       run().file("lidar.pcap"), "--replay-candump", run().file("can.log"),
+                       "--wait-for-readers", "1"},
+                      temp("daemon.out"));
+  EXPECT_EQ(three.wait_for(seconds(60)), 0) << three.output();
+  EXPECT_TRUE(has(three.output(), "3 samples on rt/lrodom/odometry")) << three.output();
+  EXPECT_EQ(daemon.wait_for(seconds(120)), 0) << daemon.output();
+}
+
+}  // namespace
+}  // namespace lrodom::daemon

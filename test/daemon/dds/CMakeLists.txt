@@ -1,0 +1,4 @@
+add_executable(test_daemon_dds test_ros_messages.cpp test_dds_output.cpp)
+target_link_libraries(test_daemon_dds PRIVATE lrodom_daemon_dds GTest::gtest_main)
+lrodom_target_warnings(test_daemon_dds)
+gtest_discover_tests(test_daemon_dds DISCOVERY_MODE PRE_TEST)

@@ -1,0 +1,4 @@
+add_executable(test_tools_echo test_echo_yaml.cpp)
+target_link_libraries(test_tools_echo PRIVATE lrodom_echo GTest::gtest_main)
+lrodom_target_warnings(test_tools_echo)
+gtest_discover_tests(test_tools_echo DISCOVERY_MODE PRE_TEST)
