@@ -19,6 +19,7 @@
 #include "daemon/app/command_line.hpp"
 #include "daemon/app/counter_log.hpp"
 #include "daemon/app/logging.hpp"
+#include "daemon/app/systemd_notifier.hpp"
 #include "daemon/app/trouble_counters.hpp"
 #include "daemon/config/config_error.hpp"
 #include "daemon/config/lrodomd_config.hpp"
@@ -88,6 +89,13 @@ SensorCounts sensor_counts(const RuntimeSummary& s) {
   c.delivered = {s.lidar.assembler.data_packets, s.can.radar_scans, s.can.imu_samples};
   c.ended = {s.lidar.finished, s.can.finished, s.can.finished};
   return c;
+}
+
+// systemd's STATUS= line: what `systemctl status lrodomd` shows.
+std::string status_line(const RuntimeSummary& s, double scans_per_s) {
+  return fmt::format("odometry: {}; {:.1f} scans/s; core p99 {:.1f} ms; {} over budget",
+                     core::name_of<OdometryMode>(kOdometryModeNames, s.publisher.mode),
+                     scans_per_s, s.core.scan_ms_p99, s.core.overruns);
 }
 
 void report(const HeartbeatChange& c) {
@@ -162,6 +170,12 @@ int run(const CommandLine& cl) {
   const auto started = std::chrono::steady_clock::now();
   const double cpu_at_start = process_cpu_s();
   for (const std::string& w : runtime->start()) spdlog::warn("{}", w);
+  SystemdNotifier systemd;
+  systemd.ready(status_line(runtime->summary(), 0.0));
+  if (systemd.watchdog_timeout()) {
+    spdlog::info("systemd watchdog: {} ms; petted while every thread runs within its budget",
+                 systemd.watchdog_timeout()->count() / 1000);
+  }
   spdlog::info("running: {}",
                cl.replay ? "replay of " + cl.replay->pcap + " and " + cl.replay->candump
                : cl.can_from_candump.empty()
@@ -175,14 +189,20 @@ int run(const CommandLine& cl) {
   SensorWatch sensors(config.sensors, started);
   CounterLog counters;
   auto next_counters = started;
+  std::uint64_t scans_at_last_count = 0;
+  auto last_count = started;
   for (;;) {
     timespec wait{0, std::chrono::nanoseconds(kSupervisorPeriod).count()};
     const int sig = sigtimedwait(&signals, nullptr, &wait);
     if (sig == SIGINT || sig == SIGTERM) {
       spdlog::info("stopping on {}", sig == SIGINT ? "SIGINT" : "SIGTERM");
+      systemd.stopping(std::string("stopping on ") + (sig == SIGINT ? "SIGINT" : "SIGTERM"));
       break;
     }
-    if (cl.replay && runtime->replay_done()) break;
+    if (cl.replay && runtime->replay_done()) {
+      systemd.stopping("the replay has ended");
+      break;
+    }
     const auto now = std::chrono::steady_clock::now();
     for (const HeartbeatChange& c : heartbeats.check(now)) report(c);
     const RuntimeSummary summary = runtime->summary();
@@ -195,10 +215,16 @@ int run(const CommandLine& cl) {
         }
       }
     }
+    systemd.watchdog(systemd.healthy(heartbeats.all_alive(), summary.core.overruns), now);
     if (now >= next_counters) {
       for_each_trouble_counter(summary, [&](std::string_view what, std::uint64_t n) {
         counters.update(what, n, now);
       });
+      const double period_s = std::chrono::duration<double>(now - last_count).count();
+      systemd.status(status_line(
+          summary, static_cast<double>(summary.core.scans - scans_at_last_count) / period_s));
+      scans_at_last_count = summary.core.scans;
+      last_count = now;
       next_counters = now + kCounterPeriod;
     }
   }

@@ -1,5 +1,7 @@
 #include "daemon/runtime/publisher_thread.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <chrono>
 #include <stdexcept>
 
@@ -52,8 +54,20 @@ void PublisherThread::run() noexcept {
   published_.publish_final(local_stats_);
 }
 
+void PublisherThread::track_mode(const core::LioOutput& out) noexcept {
+  const OdometryMode mode = mode_of(out);
+  if (mode == local_stats_.mode) return;
+  const std::string_view from = core::name_of<OdometryMode>(kOdometryModeNames, local_stats_.mode);
+  const std::string_view to = core::name_of<OdometryMode>(kOdometryModeNames, mode);
+  spdlog::info("odometry mode: {} -> {} at scan {} ({:.3f} s)", from, to, out.sequence,
+               1e-9 * static_cast<double>(out.time_ns));
+  local_stats_.mode = mode;
+  ++local_stats_.mode_changes;
+}
+
 void PublisherThread::publish(const core::LioOutput& out) noexcept {
   ++local_stats_.outputs;
+  track_mode(out);
   if (dds_ != nullptr) dds_->publish(out, local_stats_.dds);
   if (!writing_tum_ || !out.valid) return;
   eval::write_tum_pose(tum_, {out.time_ns, out.position, out.orientation});

@@ -11,6 +11,7 @@
 
 #include "daemon/dds/dds_output.hpp"
 #include "daemon/runtime/core_thread.hpp"
+#include "daemon/runtime/odometry_mode.hpp"
 #include "drivers/io/published_stats.hpp"
 #include "drivers/io/worker_thread.hpp"
 
@@ -21,6 +22,8 @@ struct PublisherStats {
   std::uint64_t poses_written = 0;  // valid ones, to --tum-out
   std::uint64_t write_errors = 0;   // the file could not be written (disk full): counted, kept on
   DdsOutputStats dds;
+  OdometryMode mode = OdometryMode::kInitialising;  // of the last output
+  std::uint64_t mode_changes = 0;
   bool stopped = false;
 };
 
@@ -45,6 +48,8 @@ class PublisherThread {
  private:
   void run() noexcept;
   void publish(const core::LioOutput& out) noexcept;
+  // Logs each change of the odometry's mode, with its scan and time.
+  void track_mode(const core::LioOutput& out) noexcept;
 
   PoseRing& poses_;
   const CoreThread& core_;

@@ -8,6 +8,12 @@ lrodom_target_warnings(test_daemon_app)
 gtest_discover_tests(test_daemon_app DISCOVERY_MODE PRE_TEST
                      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES TIMEOUT 600)
 
+# systemd's notify protocol against a fake manager socket.
+add_executable(test_daemon_systemd test_systemd_notifier.cpp)
+target_link_libraries(test_daemon_systemd PRIVATE lrodom_daemon_app GTest::gtest_main)
+lrodom_target_warnings(test_daemon_systemd)
+gtest_discover_tests(test_daemon_systemd DISCOVERY_MODE PRE_TEST)
+
 # What DDS subscribers of lrodomd receive, through lrodom-echo.
 add_executable(test_daemon_dds_output test_lrodomd_dds.cpp)
 target_link_libraries(test_daemon_dds_output PRIVATE lrodom_sim_runner lrodom_sim_scenario

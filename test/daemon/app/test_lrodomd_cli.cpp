@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "test/daemon/app/child_process.hpp"
+#include "test/daemon/app/fake_notify_socket.hpp"
 #include "test/support/has_text.hpp"
 #include "test/support/loopback_dds.hpp"
 #include "test/tools/sim/runner/check_scenario.hpp"
@@ -153,16 +154,47 @@ TEST(LrodomdCli, TwoReplaysGiveTheSameBytes) {
   std::filesystem::remove(b);
 }
 
-TEST(LrodomdCli, SigtermMidReplayExitsZeroWithAWholeFile) {
+// Whether any of `messages` contains `text`.
+bool any_has(const std::vector<std::string>& messages, const std::string& text) {
+  return std::any_of(messages.begin(), messages.end(),
+                     [&](const std::string& m) { return has(m, text); });
+}
+
+// Started as systemd starts a Type=notify service with WatchdogSec=1s.
+struct NotifiedDaemon {
+  explicit NotifiedDaemon(const std::vector<std::string>& args, const std::string& name)
+      : manager(temp(name + ".notify")),
+        daemon((::setenv("WATCHDOG_USEC", "1000000", 1), LRODOMD_PATH), args,
+               temp(name + "-output")) {
+    ::unsetenv("WATCHDOG_USEC");
+  }
+  lrodom::test::FakeNotifySocket manager;
+  ChildProcess daemon;
+};
+
+TEST(LrodomdCli, SigtermMidReplayExitsZeroWithAWholeFileTellingSystemdEachStep) {
   const std::string tum = temp("sigterm.tum");
   std::vector<std::string> args = replay_args(tum);
   args.insert(args.end(), {"--rate", "1.0"});
-  ChildProcess p(LRODOMD_PATH, args, temp("sigterm-output"));
+  NotifiedDaemon n(args, "sigterm");
+  ChildProcess& p = n.daemon;
   ASSERT_TRUE(p.spawned());
+  const std::vector<std::string> start = n.manager.until("READY=1", seconds(30));
+  ASSERT_TRUE(any_has(start, "READY=1\nSTATUS=odometry: initialising")) << p.output();
   // 12 s of data at the recorded pace: stop it after 7 s, once it has initialised and driven.
-  std::this_thread::sleep_for(seconds(7));
+  // Meanwhile the watchdog is petted at half its 1 s timeout and the status follows the mode.
+  std::vector<std::string> running;
+  const auto until = std::chrono::steady_clock::now() + seconds(7);
+  while (std::chrono::steady_clock::now() < until) {
+    if (auto m = n.manager.next(std::chrono::milliseconds(100))) running.push_back(*m);
+  }
+  const auto pets = std::count(running.begin(), running.end(), "WATCHDOG=1");
+  EXPECT_GE(pets, 10) << p.output();  // 7 s at one per 0.5 s, less the ones a check can miss
+  EXPECT_TRUE(any_has(running, "STATUS=odometry: lidar;")) << p.output();
   ASSERT_FALSE(p.wait_for(std::chrono::milliseconds(0)).has_value()) << p.output();
   p.signal(SIGTERM);
+  EXPECT_TRUE(any_has(n.manager.until("STOPPING=1", seconds(2)),
+                      "STOPPING=1\nSTATUS=stopping on SIGTERM"));
   const std::optional<int> code = p.wait_for(seconds(2));
   ASSERT_TRUE(code.has_value()) << "not stopped within 2 s";
   EXPECT_EQ(*code, 0) << p.output();
@@ -173,6 +205,37 @@ TEST(LrodomdCli, SigtermMidReplayExitsZeroWithAWholeFile) {
   EXPECT_GT(lines, 10);   // 5 s of poses after the 2 s of initialisation, less a margin
   EXPECT_LT(lines, 100);  // not the whole 12 s
   std::filesystem::remove(tum);
+}
+
+TEST(LrodomdCli, ACoreOverItsBudgetStopsPettingTheWatchdog) {
+  // Every scan takes the core longer than 1 us: each supervisor check sees a new overrun.
+  const std::string config = temp("overrun.yaml");
+  write_file(config, read_file(run().file("lrodomd.yaml")) + "runtime: {scan_budget_ms: 0.001}\n");
+  std::vector<std::string> args = replay_args(temp("overrun.tum"));
+  args[1] = config;
+  args.insert(args.end(), {"--rate", "1.0"});
+  NotifiedDaemon n(args, "overrun");
+  ASSERT_TRUE(n.daemon.spawned());
+  ASSERT_TRUE(any_has(n.manager.until("READY=1", seconds(30)), "READY=1")) << n.daemon.output();
+  // Once scans flow, the status counts the overruns; from then on no WATCHDOG=1 for 3 s.
+  bool overran = false;
+  const auto give_up = std::chrono::steady_clock::now() + seconds(10);
+  while (!overran && std::chrono::steady_clock::now() < give_up) {
+    const std::optional<std::string> m = n.manager.next(std::chrono::milliseconds(100));
+    overran = m && has(*m, " over budget") && !has(*m, "; 0 over budget");
+  }
+  ASSERT_TRUE(overran) << n.daemon.output();
+  std::vector<std::string> later;
+  const auto until = std::chrono::steady_clock::now() + seconds(3);
+  while (std::chrono::steady_clock::now() < until) {
+    if (auto m = n.manager.next(std::chrono::milliseconds(100))) later.push_back(*m);
+  }
+  EXPECT_FALSE(any_has(later, "WATCHDOG=1")) << n.daemon.output();
+  EXPECT_TRUE(any_has(later, "STATUS=")) << "the status goes on";
+  n.daemon.signal(SIGTERM);
+  EXPECT_EQ(n.daemon.wait_for(seconds(2)), 0) << n.daemon.output();
+  std::filesystem::remove(config);
+  std::filesystem::remove(temp("overrun.tum"));
 }
 
 TEST(LrodomdCli, ACaptureCutShortIsReplayedToItsEndAndTheLossCounted) {

@@ -1,0 +1,24 @@
+#include "daemon/runtime/odometry_mode.hpp"
+
+namespace lrodom::daemon {
+
+OdometryMode mode_of(const core::LioOutput& out) noexcept {
+  if (!out.valid) {
+    return (out.status & core::kLioInitializing) != 0 ? OdometryMode::kInitialising
+                                                      : OdometryMode::kFailed;
+  }
+  const bool points_updated =
+      (out.status & (core::kLioFewPoints | core::kLioUpdateRejected)) == 0;
+  if (!points_updated && out.velocity_updates == 0) return OdometryMode::kImuOnly;
+  switch (out.mode) {
+    case core::FusionMode::kLidar:
+      return OdometryMode::kLidar;
+    case core::FusionMode::kRadar:
+      return OdometryMode::kRadar;
+    case core::FusionMode::kHybrid:
+      return OdometryMode::kHybrid;
+  }
+  return OdometryMode::kFailed;
+}
+
+}  // namespace lrodom::daemon
