@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libspdlog-dev libnanoflann-dev
   libgtest-dev libgmock-dev libbenchmark-dev libboost-dev
   cyclonedds-dev cyclonedds-tools libsystemd-dev libpcap-dev
+  libfastrtps-dev fastddsgen
   can-utils tcpreplay iproute2
   clang libclang-rt-14-dev
 )

@@ -1,0 +1,80 @@
+// Interoperability with a second DDS vendor, tested rather than assumed: lrodomd (Cyclone DDS)
+// replays a simulated run at real-time rate while a subscriber built on eProsima Fast DDS, the
+// DDS of ROS 2's default RMW, with fastddsgen's types from ROS 2's IDL, reads its odometry and tf.
+// Every pose of --tum-out arrives on both, decoded by Fast DDS to the same numbers and stamps.
+// A Discovery Tag is Cyclone's own (Fast DDS never carries one), so this run is kept apart from
+// the other tests by a domain id of its own instead, taken from ROS_DOMAIN_ID as ROS 2 users set
+// it.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "test/daemon/app/child_process.hpp"
+#include "test/support/has_text.hpp"
+#include "test/tools/sim/runner/check_scenario.hpp"
+#include "tools/eval/tum_trajectory.hpp"
+#include "tools/sim/scenario/scenario_loader.hpp"
+
+namespace lrodom {
+namespace {
+
+using std::chrono::seconds;
+using test::ChildProcess;
+using test::has;
+
+std::string temp(const std::string& name) {
+  return ::testing::TempDir() + "lrodom-interop-" + name + "-" + std::to_string(::getpid());
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(FastDdsInterop, AFastDdsSubscriberDecodesEveryPoseOfAReplay) {
+  static const auto scenario = sim::load_scenario("carpark", {.seed = 2, .duration_s = 12.0});
+  static const sim::test::RunDir run(*scenario);
+  // Loopback only for Cyclone too; no Tag (Fast DDS would be ignored); a domain of this run's.
+  const std::string domain = std::to_string(100 + ::getpid() % 100);
+  ::setenv("CYCLONEDDS_URI", "file://" LRODOM_CYCLONE_XML, 1);
+  ::unsetenv("LRODOM_DDS_TAG");
+  ::setenv("ROS_DOMAIN_ID", domain.c_str(), 1);
+
+  const std::string daemon_tum = temp("daemon.tum");
+  const std::string odometry_tum = temp("odometry.tum");
+  const std::string tf_tum = temp("tf.tum");
+  ChildProcess subscriber(FASTDDS_SUBSCRIBER_PATH, {domain, odometry_tum, tf_tum, "5"},
+                          temp("subscriber.out"));
+  // Its two readers matched first, so that they miss nothing.
+  ChildProcess daemon(LRODOMD_PATH,
+                      {"--config", run.file("lrodomd.yaml"), "--replay-pcap",
+                       run.file("lidar.pcap"), "--replay-candump", run.file("can.log"), "--rate",
+                       "1.0", "--wait-for-readers", "2", "--tum-out", daemon_tum},
+                      temp("daemon.out"));
+  ASSERT_TRUE(subscriber.spawned() && daemon.spawned());
+  ASSERT_EQ(daemon.wait_for(seconds(120)), 0) << daemon.output();
+  EXPECT_TRUE(has(daemon.output(), "DDS: domain " + domain)) << daemon.output();
+  EXPECT_TRUE(has(daemon.output(), "every reader acknowledged them")) << daemon.output();
+  ASSERT_EQ(subscriber.wait_for(seconds(90)), 0) << subscriber.output();
+
+  const eval::Trajectory poses = eval::read_tum_file(daemon_tum);
+  ASSERT_GT(poses.size(), 80u);
+  const std::string written = read_file(daemon_tum);
+  EXPECT_EQ(read_file(odometry_tum), written);
+  EXPECT_EQ(read_file(tf_tum), written);
+  EXPECT_TRUE(has(subscriber.output(), std::to_string(poses.size()) + " odometry samples, " +
+                                           std::to_string(poses.size()) +
+                                           " transforms, 0 with wrong frames"))
+      << subscriber.output();
+  for (const std::string& f : {daemon_tum, odometry_tum, tf_tum}) std::remove(f.c_str());
+}
+
+}  // namespace
+}  // namespace lrodom
