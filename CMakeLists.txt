@@ -34,6 +34,20 @@ if(NOT LRODOM_FUZZ)
   add_subdirectory(tools)
 endif()
 
+# cmake --install: the daemon and the echo tool, the systemd unit (configured with the install
+# paths), the documented configuration and the Cyclone DDS XML it names.
+if(NOT LRODOM_FUZZ)
+  include(GNUInstallDirs)
+  set(LRODOMD_INSTALL_PATH ${CMAKE_INSTALL_FULL_BINDIR}/lrodomd)
+  set(LRODOM_CONFIG_INSTALL_DIR ${CMAKE_INSTALL_FULL_SYSCONFDIR}/lrodom)
+  configure_file(systemd/lrodomd.service.in ${PROJECT_BINARY_DIR}/systemd/lrodomd.service @ONLY)
+  install(TARGETS lrodomd lrodom-echo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(FILES ${PROJECT_BINARY_DIR}/systemd/lrodomd.service
+          DESTINATION lib/systemd/system)
+  install(FILES config/lrodomd.yaml config/cyclonedds.xml
+          DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/lrodom)
+endif()
+
 if(LRODOM_FUZZ)
   add_subdirectory(test/fuzz)
 elseif(LRODOM_TESTS)

@@ -36,6 +36,7 @@ void LidarScan::copy_from(const LidarScan& other) noexcept {
   model = other.model;
   return_mode = other.return_mode;
   partial = other.partial;
+  ready_host_ns = other.ready_host_ns;
   counters = other.counters;
   counters.overflow_points += static_cast<std::uint32_t>(other.size_ - n);
 }

@@ -61,6 +61,9 @@ class LidarScan {
   // True when the scan is not a whole turn from cut to cut: the first revolution after start-up,
   // the one after a loss that hid the cut, or the last of a capture.
   bool partial = false;
+  // Host CLOCK_REALTIME when the driver handed the finished scan on (0: not handed by a driver),
+  // for the daemon's scan-to-output latency.
+  TimeNs ready_host_ns = 0;
   LidarScanCounters counters;
 
  private:

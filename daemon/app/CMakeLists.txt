@@ -4,7 +4,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBSYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 
 add_library(lrodom_daemon_app STATIC command_line.cpp logging.cpp counter_log.cpp
-                                     trouble_counters.cpp systemd_notifier.cpp)
+                                     trouble_counters.cpp systemd_notifier.cpp
+                                     supervisor_status.cpp)
 target_include_directories(lrodom_daemon_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lrodom_daemon_app PUBLIC lrodom_daemon_runtime spdlog::spdlog
                                                PkgConfig::LIBSYSTEMD)

@@ -19,6 +19,7 @@
 #include "daemon/app/command_line.hpp"
 #include "daemon/app/counter_log.hpp"
 #include "daemon/app/logging.hpp"
+#include "daemon/app/supervisor_status.hpp"
 #include "daemon/app/systemd_notifier.hpp"
 #include "daemon/app/trouble_counters.hpp"
 #include "daemon/config/config_error.hpp"
@@ -73,10 +74,14 @@ void report(const RuntimeSummary& s, double wall_s, double cpu_s) {
   spdlog::info("core time per scan: median {:.2f} ms, p99 {:.2f} ms, max {:.2f} ms; {} over the "
                "budget",
                c.scan_ms_p50, c.scan_ms_p99, c.scan_ms_max, c.overruns);
+  const PublisherStats& p = s.publisher;
+  spdlog::info("scan to {}: median {:.2f} ms, p99 {:.2f} ms, max {:.2f} ms over {} scans",
+               s.dds_enabled ? "DDS" : "output", p.latency_ms_p50, p.latency_ms_p99,
+               p.latency_ms_max, p.latency_scans);
   if (s.dds_enabled) {
     const DdsOutputStats& d = s.publisher.dds;
-    spdlog::info("DDS: {} odometry and {} tf samples written, {} refused; {}", d.odometry_written,
-                 d.transforms_written, d.write_errors,
+    spdlog::info("DDS: {} odometry, {} tf and {} status samples written, {} refused; {}",
+                 d.odometry_written, d.transforms_written, d.statuses_written, d.write_errors,
                  s.dds_acknowledged ? "every reader acknowledged them"
                                     : "some reader had not acknowledged them all by the end");
   }
@@ -189,8 +194,7 @@ int run(const CommandLine& cl) {
   SensorWatch sensors(config.sensors, started);
   CounterLog counters;
   auto next_counters = started;
-  std::uint64_t scans_at_last_count = 0;
-  auto last_count = started;
+  SupervisorStatusBuilder status;
   for (;;) {
     timespec wait{0, std::chrono::nanoseconds(kSupervisorPeriod).count()};
     const int sig = sigtimedwait(&signals, nullptr, &wait);
@@ -220,11 +224,10 @@ int run(const CommandLine& cl) {
       for_each_trouble_counter(summary, [&](std::string_view what, std::uint64_t n) {
         counters.update(what, n, now);
       });
-      const double period_s = std::chrono::duration<double>(now - last_count).count();
-      systemd.status(status_line(
-          summary, static_cast<double>(summary.core.scans - scans_at_last_count) / period_s));
-      scans_at_last_count = summary.core.scans;
-      last_count = now;
+      SupervisorStatus supervisor =
+          status.build(summary, sensor_counts(summary), sensors, now);
+      systemd.status(status_line(summary, supervisor.scans_per_s));
+      runtime->post(std::move(supervisor));
       next_counters = now + kCounterPeriod;
     }
   }

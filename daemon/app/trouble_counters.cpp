@@ -75,6 +75,7 @@ void for_each_trouble_counter(const RuntimeSummary& s,
   f("core: radar cycles too late for the filter", s.core.pipeline.late_radar);
   f("core: scans ahead of the IMU", s.core.pipeline.scans_ahead_of_imu);
   f("publisher: --tum-out write errors", s.publisher.write_errors);
+  f("publisher: DDS writes refused", s.publisher.dds.write_errors);
 }
 
 }  // namespace lrodom::daemon

@@ -27,10 +27,10 @@ struct RuntimeConfig {
   ThreadConfig core_thread;
   ThreadConfig publisher_thread;
   bool lock_memory = false;  // mlockall(MCL_CURRENT | MCL_FUTURE) once everything is allocated
-  // A scan that takes the core longer than this is an overrun (counted; the watchdog of part 2
-  // stops being petted). A VLP-16 turns at 10 Hz: half its period.
+  // A scan that takes the core longer than this is an overrun (counted; systemd's watchdog
+  // is not petted at that check). A VLP-16 turns at 10 Hz: half its period.
   core::TimeNs scan_budget_ns = 50'000'000;
-  // A thread whose heartbeat has not advanced for this long is stalled (logged; part 2's
+  // A thread whose heartbeat has not advanced for this long is stalled (logged; systemd's
   // watchdog stops being petted). Every loop beats at least once per driver poll (100 ms).
   core::TimeNs stall_after_ns = 1'000'000'000;
   // Ring capacities, powers of two. Scans are large (a slot holds a whole revolution).

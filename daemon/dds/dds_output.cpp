@@ -1,5 +1,9 @@
 #include "daemon/dds/dds_output.hpp"
 
+#include <vector>
+
+#include "idl/lrodom_msgs.h"
+
 #include "daemon/dds/ros_messages.hpp"
 #include "daemon/dds/ros_qos.hpp"
 #include "daemon/dds/ros_topics.hpp"
@@ -17,6 +21,14 @@ dds_entity_t create_writer(dds_entity_t participant, const dds_topic_descriptor_
 
 // The messages only read their strings: pointing them at the configuration's is safe.
 char* text(std::string& s) noexcept { return s.data(); }
+char* text(const std::string& s) noexcept { return const_cast<char*>(s.c_str()); }
+
+// An idlc sequence over a vector's elements, which keeps them (_release false).
+template <typename Sequence, typename T>
+Sequence sequence_of(std::vector<T>& v) noexcept {
+  const auto n = static_cast<std::uint32_t>(v.size());
+  return Sequence{n, n, v.data(), false};
+}
 
 }  // namespace
 
@@ -25,6 +37,8 @@ DdsOutput::DdsOutput(const DdsConfig& config) : config_(config), participant_(co
                                    kOdometryTopic, ros_default_qos());
   tf_writer_ = create_writer(participant_.handle(), tf2_msgs_msg_dds__TFMessage__desc, kTfTopic,
                              ros_tf_qos());
+  status_writer_ = create_writer(participant_.handle(), lrodom_msgs_msg_dds__Status__desc,
+                                 kStatusTopic, ros_latched_qos());
   odometry_.header_.frame_id_ = text(config_.odom_frame);
   odometry_.child_frame_id_ = text(config_.base_frame);
   transform_.header_.frame_id_ = text(config_.odom_frame);
@@ -51,9 +65,44 @@ void DdsOutput::publish(const core::LioOutput& out, DdsOutputStats& stats) noexc
   }
 }
 
+void DdsOutput::publish(const StatusReport& r, DdsOutputStats& stats) {
+  // The message points into these for the write; Cyclone copies what it sends.
+  std::vector<lrodom_msgs_msg_dds__StageLatency_> latencies;
+  for (const StageLatency& l : r.latencies) {
+    latencies.push_back({text(l.stage), l.p50_ms, l.p99_ms, l.scans});
+  }
+  std::vector<lrodom_msgs_msg_dds__SensorState_> sensors;
+  for (const SensorState& s : r.supervisor.sensors) {
+    sensors.push_back({text(s.sensor), s.rate_hz, s.last_seen_age_s,
+                       s.silent});
+  }
+  std::vector<lrodom_msgs_msg_dds__Counter_> counters;
+  for (const auto& [name, count] : r.supervisor.counters) {
+    counters.push_back({text(name), count});
+  }
+  lrodom_msgs_msg_dds__Status_ m{};
+  m.header_.stamp_ = ros_time(r.stamp_ns);
+  m.header_.frame_id_ = text(config_.odom_frame);
+  m.mode_ = r.mode;
+  m.mode_name_ = text(r.mode_name);
+  m.scans_ = r.scans;
+  m.scans_per_s_ = r.scans_per_s;
+  m.match_ratio_ = r.match_ratio;
+  m.points_removed_ = r.points_removed;
+  m.overruns_ = r.supervisor.overruns;
+  m.latencies_ = sequence_of<decltype(m.latencies_)>(latencies);
+  m.sensors_ = sequence_of<decltype(m.sensors_)>(sensors);
+  m.counters_ = sequence_of<decltype(m.counters_)>(counters);
+  if (dds_write(status_writer_, &m) == DDS_RETCODE_OK) {
+    ++stats.statuses_written;
+  } else {
+    ++stats.write_errors;
+  }
+}
+
 std::uint32_t DdsOutput::matched_readers() const {
   std::uint32_t n = 0;
-  for (const dds_entity_t w : {odometry_writer_, tf_writer_}) {
+  for (const dds_entity_t w : {odometry_writer_, tf_writer_, status_writer_}) {
     dds_publication_matched_status_t s{};
     check_dds(dds_get_publication_matched_status(w, &s), "matched DDS readers");
     n += s.current_count;

@@ -1,6 +1,7 @@
 #pragma once
 // lrodomd's DDS writers: every scan's odometry on rt/lrodom/odometry and its odom -> base_link
-// transform on rt/tf, with ROS 2's QoS for each (ros_qos.hpp). Created at start-up, before the
+// transform on rt/tf, and the daemon's status on rt/lrodom/status, with ROS 2's QoS for each
+// (ros_qos.hpp). Created at start-up, before the
 // threads; after that only the publisher thread uses them (dds_write is its job alone). The
 // messages are built in place in members whose frame-id strings point at the configuration's,
 // so writing allocates nothing of lrodom's (Cyclone serialises into its own buffers).
@@ -11,6 +12,7 @@
 #include "core/lio/lio_output.hpp"
 #include "daemon/config/dds_config.hpp"
 #include "daemon/dds/dds_participant.hpp"
+#include "daemon/dds/status_report.hpp"
 #include "idl/nav_msgs.h"
 #include "idl/tf2_msgs.h"
 
@@ -19,6 +21,7 @@ namespace lrodom::daemon {
 struct DdsOutputStats {
   std::uint64_t odometry_written = 0;
   std::uint64_t transforms_written = 0;
+  std::uint64_t statuses_written = 0;
   std::uint64_t write_errors = 0;  // dds_write refused a sample (counted; the next one is tried)
 };
 
@@ -31,6 +34,8 @@ class DdsOutput {
 
   // The odometry and its transform, for a valid output (an initialising filter has no pose).
   void publish(const core::LioOutput& out, DdsOutputStats& stats) noexcept;
+  // The status; builds the message from `report` (allocating: it is not on the scans' path).
+  void publish(const StatusReport& report, DdsOutputStats& stats);
 
   // How many readers its writers have matched, all topics together (a replay can wait for its
   // subscribers).
@@ -46,6 +51,7 @@ class DdsOutput {
   DdsParticipant participant_;
   dds_entity_t odometry_writer_ = 0;
   dds_entity_t tf_writer_ = 0;
+  dds_entity_t status_writer_ = 0;
   nav_msgs_msg_dds__Odometry_ odometry_{};
   geometry_msgs_msg_dds__TransformStamped_ transform_{};
   tf2_msgs_msg_dds__TFMessage_ tf_{};

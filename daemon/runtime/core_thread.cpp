@@ -117,21 +117,29 @@ void CoreThread::take_lidar() noexcept {
   const core::TimeNs took = steady_now_ns() - start;
   if (local_stats_.scans == 0) local_stats_.first_scan_ns = scan.end_ns;
   local_stats_.last_scan_ns = scan.end_ns;
+  hand_on(scan, out, took);
   in_.lidar.release();  // the scan is the producer's again: not used below
   ++local_stats_.scans;
   scan_times_.add(took);
   max_scan_ns_ = std::max(max_scan_ns_, took);
   local_stats_.last_scan_ms = 1e-6 * static_cast<double>(took);
   local_stats_.overruns += took > config_.scan_budget_ns;
-  hand_on(out);
 }
 
-void CoreThread::hand_on(const core::LioOutput& out) noexcept {
-  bool pushed = poses_.try_push(out);
+void CoreThread::hand_on(const core::LidarScan& scan, const core::LioOutput& out,
+                         core::TimeNs took) noexcept {
+  output_.lio = out;
+  output_.stages = pipeline_->last_times();
+  output_.core_ns = took;
+  const core::FusionStats& selected = pipeline_->last_input().stats;
+  output_.match_ratio = selected.degeneracy.ratio;
+  output_.points_removed = selected.points_removed;
+  output_.scan_ready_host_ns = scan.ready_host_ns;
+  bool pushed = poses_.try_push(output_);
   while (!pushed && config_.wait_when_full && !worker_.stop_requested()) {
     worker_.beat();
     std::this_thread::sleep_for(kFirstIdleWait);
-    pushed = poses_.try_push(out);
+    pushed = poses_.try_push(output_);
   }
   if (pushed) {
     ++local_stats_.poses;

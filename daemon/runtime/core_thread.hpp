@@ -16,9 +16,9 @@
 
 #include "core/common/spsc_ring.hpp"
 #include "core/common/stream_watermark.hpp"
-#include "core/lio/lio_output.hpp"
 #include "core/pipeline/input_merger.hpp"
 #include "core/pipeline/odometry_pipeline.hpp"
+#include "daemon/runtime/core_output.hpp"
 #include "daemon/runtime/latency_histogram.hpp"
 #include "drivers/io/can_driver_thread.hpp"
 #include "drivers/io/lidar_driver_thread.hpp"
@@ -26,8 +26,6 @@
 #include "drivers/io/worker_thread.hpp"
 
 namespace lrodom::daemon {
-
-using PoseRing = core::SpscRing<core::LioOutput>;
 
 // The core's inputs: each stream's ring and its producer's watermark.
 struct CoreInputs {
@@ -102,7 +100,7 @@ class CoreThread {
   std::array<core::StreamView, core::kInputStreams> views() noexcept;
   void take(core::InputStream stream) noexcept;
   void take_lidar() noexcept;
-  void hand_on(const core::LioOutput& out) noexcept;
+  void hand_on(const core::LidarScan& scan, const core::LioOutput& out, core::TimeNs took) noexcept;
   void collect_stats() noexcept;
 
   CoreThreadConfig config_;
@@ -112,6 +110,7 @@ class CoreThread {
   core::InputMerger merger_;
   LatencyHistogram scan_times_;
   core::TimeNs max_scan_ns_ = 0;
+  CoreOutput output_;  // built here, copied into the ring
   CoreStats local_stats_;
 
   // Release and acquire (run(), finished()): it publishes the outputs pushed before it.

@@ -5,7 +5,7 @@
 // not end) or starved of CPU by higher priorities. Waiting is not stalling: every wait of the
 // loops (for room in a ring, for data) beats. A thread is well again as soon as its heartbeat
 // moves. A loop that has ended (a replay's end, a stop) is not stalled.
-// The supervisor reports the changes; part 2's watchdog is petted only while none is stalled.
+// The supervisor reports the changes; systemd's watchdog is petted only while none is stalled.
 
 #include <chrono>
 #include <cstdint>

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "drivers/io/socket_options.hpp"
 #include "tools/eval/tum_trajectory.hpp"
 
 namespace lrodom::daemon {
@@ -13,6 +14,7 @@ namespace {
 // Poses come at 10 Hz: 2 ms of wait add nothing a subscriber would notice, and an idle publisher
 // costs next to no CPU.
 constexpr std::chrono::milliseconds kIdleWait{2};
+constexpr std::chrono::seconds kStatusPeriod{1};
 
 }  // namespace
 
@@ -28,6 +30,7 @@ PublisherThread::PublisherThread(PoseRing& poses, const CoreThread& core, DdsOut
 PublisherThread::~PublisherThread() { stop(); }
 
 void PublisherThread::start() {
+  next_status_ = std::chrono::steady_clock::now();
   worker_.start([this] { run(); });
 }
 
@@ -35,50 +38,82 @@ void PublisherThread::stop() { worker_.stop(); }
 
 void PublisherThread::join() { worker_.join(); }
 
+void PublisherThread::post(SupervisorStatus status) {
+  const std::lock_guard lock(posted_mutex_);
+  posted_ = std::move(status);
+}
+
 void PublisherThread::run() noexcept {
   for (;;) {
     worker_.beat();
     // Read before the ring: once the core has finished, an empty ring stays empty.
     const bool core_finished = core_.finished();
     bool took = false;
-    while (const core::LioOutput* out = poses_.try_front()) {
+    while (const CoreOutput* out = poses_.try_front()) {
       publish(*out);
       poses_.release();
       took = true;
     }
+    if (std::chrono::steady_clock::now() >= next_status_) publish_status();
     if (published_.due()) published_.publish_now_and_then(local_stats_);
     if (core_finished || worker_.stop_requested()) break;
     if (!took) std::this_thread::sleep_for(kIdleWait);
   }
+  publish_status();  // the last word: what the run ended in
   local_stats_.stopped = true;
   published_.publish_final(local_stats_);
 }
 
-void PublisherThread::track_mode(const core::LioOutput& out) noexcept {
-  const OdometryMode mode = mode_of(out);
-  if (mode == local_stats_.mode) return;
+bool PublisherThread::track_mode(const core::LioOutput& out, OdometryMode mode) noexcept {
+  if (mode == local_stats_.mode) return false;
   const std::string_view from = core::name_of<OdometryMode>(kOdometryModeNames, local_stats_.mode);
   const std::string_view to = core::name_of<OdometryMode>(kOdometryModeNames, mode);
   spdlog::info("odometry mode: {} -> {} at scan {} ({:.3f} s)", from, to, out.sequence,
                1e-9 * static_cast<double>(out.time_ns));
   local_stats_.mode = mode;
   ++local_stats_.mode_changes;
+  return true;
 }
 
-void PublisherThread::publish(const core::LioOutput& out) noexcept {
+void PublisherThread::publish(const CoreOutput& out) noexcept {
   ++local_stats_.outputs;
-  track_mode(out);
-  if (dds_ != nullptr) dds_->publish(out, local_stats_.dds);
-  if (!writing_tum_ || !out.valid) return;
-  eval::write_tum_pose(tum_, {out.time_ns, out.position, out.orientation});
-  // Flushed per pose: a run stopped at any moment leaves whole lines.
-  tum_.flush();
-  if (tum_) {
-    ++local_stats_.poses_written;
-  } else {
-    ++local_stats_.write_errors;
-    tum_.clear();
+  const core::LioOutput& lio = out.lio;
+  if (dds_ != nullptr) dds_->publish(lio, local_stats_.dds);
+  if (writing_tum_ && lio.valid) {
+    eval::write_tum_pose(tum_, {lio.time_ns, lio.position, lio.orientation});
+    // Flushed per pose: a run stopped at any moment leaves whole lines.
+    tum_.flush();
+    if (tum_) {
+      ++local_stats_.poses_written;
+    } else {
+      ++local_stats_.write_errors;
+      tum_.clear();
+    }
   }
+  core::TimeNs latency = 0;
+  if (lio.valid && out.scan_ready_host_ns > 0) {
+    latency = drivers::io::detail::clock_now(CLOCK_REALTIME) - out.scan_ready_host_ns;
+    latency_.add(latency);
+    latency_max_ns_ = std::max(latency_max_ns_, latency);
+    local_stats_.latency_scans = latency_.count();
+    local_stats_.latency_ms_p50 = 1e-6 * latency_.quantile_ns(0.5);
+    local_stats_.latency_ms_p99 = 1e-6 * latency_.quantile_ns(0.99);
+    local_stats_.latency_ms_max = 1e-6 * static_cast<double>(latency_max_ns_);
+  }
+  const OdometryMode mode = mode_of(lio);
+  window_.add(out, mode, latency);
+  if (track_mode(lio, mode)) publish_status();
+}
+
+void PublisherThread::publish_status() noexcept {
+  next_status_ = std::chrono::steady_clock::now() + kStatusPeriod;
+  SupervisorStatus supervisor;
+  {
+    const std::lock_guard lock(posted_mutex_);
+    supervisor = posted_;
+  }
+  const StatusReport report = window_.report(supervisor);
+  if (dds_ != nullptr) dds_->publish(report, local_stats_.dds);
 }
 
 }  // namespace lrodom::daemon

@@ -20,16 +20,16 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// rate 0: as fast as it is read; R: R times the recorded pace. Both throw InputError naming the
-// file and what is wrong with it.
-std::unique_ptr<drivers::io::LidarDatagramSource> pcap_replay_source(const std::string& path,
-                                                                     const DriverSettings& d,
-                                                                     double rate);
+// rate 0: as fast as it is read; R: R times the recorded pace, against `clock` (the run's, one
+// for both captures, so they stay in their recorded step; null: its own). Both throw InputError
+// naming the file and what is wrong with it.
+std::unique_ptr<drivers::io::LidarDatagramSource> pcap_replay_source(
+    const std::string& path, const DriverSettings& d, double rate,
+    std::shared_ptr<drivers::io::ReplayClock> clock = nullptr);
 // stamp_on_delivery: each frame gets the host time it is handed over (a log played as a live
 // bus); otherwise it keeps the log's time.
-std::unique_ptr<drivers::io::CanFrameSource> candump_replay_source(const std::string& path,
-                                                                   const DriverSettings& d,
-                                                                   double rate,
-                                                                   bool stamp_on_delivery = false);
+std::unique_ptr<drivers::io::CanFrameSource> candump_replay_source(
+    const std::string& path, const DriverSettings& d, double rate, bool stamp_on_delivery = false,
+    std::shared_ptr<drivers::io::ReplayClock> clock = nullptr);
 
 }  // namespace lrodom::daemon

@@ -73,11 +73,13 @@ Runtime::Runtime(const LrodomdConfig& config, const RuntimeInputs& inputs,
     throw OutputError(e.what());
   }
 
+  // A replay's two captures keep their recorded step: one clock paces both.
+  const auto replay_clock = std::make_shared<drivers::io::ReplayClock>();
   drivers::io::CanDriverConfig can = can_driver_config(drivers_);
   can.wait_when_full = full_speed;
   can.watermarks_follow_clock = !replay;
   std::unique_ptr<drivers::io::CanFrameSource> can_source =
-      replay                  ? candump_replay_source(replay->candump, drivers_, replay->rate)
+      replay ? candump_replay_source(replay->candump, drivers_, replay->rate, false, replay_clock)
       : !inputs.can_log_as_bus.empty()
           ? candump_replay_source(inputs.can_log_as_bus, drivers_, 1.0, true)
           : socketcan_source(drivers_);
@@ -89,7 +91,7 @@ Runtime::Runtime(const LrodomdConfig& config, const RuntimeInputs& inputs,
   if (!replay) lidar.silence_ns = kLidarSilenceNs;
   std::string error;
   lidar_ = replay ? drivers::io::LidarDriverThread::create(
-                       lidar, pcap_replay_source(replay->pcap, drivers_, replay->rate),
+                       lidar, pcap_replay_source(replay->pcap, drivers_, replay->rate, replay_clock),
                        lidar_ring_, error, &lidar_watermark_)
                   : drivers::io::LidarDriverThread::open(lidar, lidar_ring_, error,
                                                          &lidar_watermark_);

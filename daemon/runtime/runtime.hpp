@@ -90,6 +90,8 @@ class Runtime {
   // Stops the drivers, lets the core use what they delivered, drains the publisher and waits (at
   // most kAcknowledgementWait) for DDS readers to acknowledge the last samples. Idempotent.
   void shutdown();
+  // The supervisor's part of the status topic, for the publisher's next statuses.
+  void post(SupervisorStatus status) { publisher_->post(std::move(status)); }
   // The DDS output; null when the configuration turns it off.
   const DdsOutput* dds() const noexcept { return dds_.get(); }
 

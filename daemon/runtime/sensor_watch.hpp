@@ -3,7 +3,7 @@
 // radar cycles, IMU samples) for three of its periods, and at least half a second so that a
 // loaded machine's jitter is not taken for silence, is silent; it is back as soon as its count
 // moves. A stream that has ended (a paced replay's capture) is not watched any more. The change
-// and what it costs the odometry are logged by the supervisor; part 2 puts them in the status.
+// and what it costs the odometry are logged by the supervisor and go in the status topic.
 
 #include <array>
 #include <chrono>
@@ -43,6 +43,10 @@ class SensorWatch {
   bool silent(Sensor s) const noexcept { return watched_[static_cast<std::size_t>(s)].still(); }
   std::chrono::nanoseconds silence_limit(Sensor s) const noexcept {
     return watched_[static_cast<std::size_t>(s)].limit();
+  }
+  // When a check last saw its count move: its last delivery, to a check's period.
+  std::chrono::steady_clock::time_point last_delivery(Sensor s) const noexcept {
+    return watched_[static_cast<std::size_t>(s)].moved_at();
   }
 
  private:

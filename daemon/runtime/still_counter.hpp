@@ -40,6 +40,8 @@ class StillCounter {
 
   bool still() const noexcept { return still_; }
   std::chrono::nanoseconds limit() const noexcept { return limit_; }
+  // When update() last saw the count change (or the counter was made).
+  std::chrono::steady_clock::time_point moved_at() const noexcept { return moved_; }
 
  private:
   std::chrono::nanoseconds limit_{0};

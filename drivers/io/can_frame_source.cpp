@@ -123,8 +123,9 @@ void SocketCanFrameSource::copy_counters(CanSourceCounters& out) const noexcept 
 }
 
 CandumpFrameSource::CandumpFrameSource(std::unique_ptr<capture::CandumpReader> reader,
-                                       double speed, bool stamp_on_delivery)
-    : reader_(std::move(reader)), pacer_(speed, "replay.speed"),
+                                       double speed, bool stamp_on_delivery,
+                                       std::shared_ptr<ReplayClock> clock)
+    : reader_(std::move(reader)), pacer_(speed, "replay.speed", std::move(clock)),
       stamp_on_delivery_(stamp_on_delivery) {
   if (!reader_) throw std::invalid_argument("replay: no candump reader");
 }

@@ -82,8 +82,9 @@ class CandumpFrameSource final : public CanFrameSource {
   // Throws std::invalid_argument without a reader or for a speed not 0 or in [0.01, 1000].
   // stamp_on_delivery: each frame gets the host time it is handed over, as a live SocketCAN
   // bus stamps it (a log played as a live bus, for tests); otherwise it keeps the log's time.
+  // `clock`: the run's replay clock, shared with its pcap (replay_pacer.hpp); null: its own.
   CandumpFrameSource(std::unique_ptr<capture::CandumpReader> reader, double speed,
-                     bool stamp_on_delivery = false);
+                     bool stamp_on_delivery = false, std::shared_ptr<ReplayClock> clock = nullptr);
   CanSourceRead read(std::span<can::CanFrame> out, int timeout_ms) noexcept override;
   void copy_counters(CanSourceCounters& out) const noexcept override;
 

@@ -51,8 +51,11 @@ void UdpLidarSource::copy_counters(LidarSourceCounters& out) const noexcept {
 }
 
 PcapLidarSource::PcapLidarSource(std::unique_ptr<capture::PcapUdpReader> reader,
-                                 std::uint16_t data_port, double speed)
-    : reader_(std::move(reader)), data_port_(data_port), pacer_(speed, "replay.rate") {
+                                 std::uint16_t data_port, double speed,
+                                 std::shared_ptr<ReplayClock> clock)
+    : reader_(std::move(reader)),
+      data_port_(data_port),
+      pacer_(speed, "replay.rate", std::move(clock)) {
   if (!reader_) throw std::invalid_argument("replay: no pcap reader");
 }
 

@@ -70,9 +70,9 @@ class UdpLidarSource final : public LidarDatagramSource {
 class PcapLidarSource final : public LidarDatagramSource {
  public:
   // Throws std::invalid_argument without a reader or for a bad speed. The reader must filter
-  // on the two ports.
+  // on the two ports. `clock`: the run's replay clock, shared with its CAN log; null: its own.
   PcapLidarSource(std::unique_ptr<capture::PcapUdpReader> reader, std::uint16_t data_port,
-                  double speed);
+                  double speed, std::shared_ptr<ReplayClock> clock = nullptr);
   LidarSourceRead read(std::span<ReceivedDatagram> out, std::span<LidarPort> ports,
                        int timeout_ms) noexcept override;
   void copy_counters(LidarSourceCounters& out) const noexcept override;

@@ -101,6 +101,7 @@ void LidarDriverThread::RingSink::publish_scan() noexcept {
     ++owner_.local_stats_.scans_late;
     return;
   }
+  slot_->ready_host_ns = detail::clock_now(CLOCK_REALTIME);
   ring_.commit();
   if (w != nullptr) w->advance(slot_->end_ns);
 }

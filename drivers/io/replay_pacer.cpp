@@ -20,7 +20,20 @@ constexpr std::chrono::milliseconds kSlice{1};
 
 }  // namespace
 
-ReplayPacer::ReplayPacer(double speed, const char* what) : speed_(speed) {
+ReplayClock::Anchor ReplayClock::anchor(core::TimeNs log_time,
+                                        std::chrono::steady_clock::time_point now) {
+  const std::lock_guard lock(mutex_);
+  if (!anchor_) anchor_ = Anchor{log_time, now};
+  return *anchor_;
+}
+
+void ReplayClock::restart(core::TimeNs log_time, std::chrono::steady_clock::time_point now) {
+  const std::lock_guard lock(mutex_);
+  anchor_ = Anchor{log_time, now};
+}
+
+ReplayPacer::ReplayPacer(double speed, const char* what, std::shared_ptr<ReplayClock> clock)
+    : speed_(speed), clock_(clock ? std::move(clock) : std::make_shared<ReplayClock>()) {
   if (!(speed == 0.0 || (speed >= kMinSpeed && speed <= kMaxSpeed))) {
     throw std::invalid_argument(std::string(what) + ": " + std::to_string(speed) +
                                 " is not 0 (as fast as possible) or in [0.01, 1000]");
@@ -30,19 +43,14 @@ ReplayPacer::ReplayPacer(double speed, const char* what) : speed_(speed) {
 std::chrono::nanoseconds ReplayPacer::until_due(core::TimeNs log_time) noexcept {
   if (speed_ == 0.0) return std::chrono::nanoseconds(0);
   const auto now = std::chrono::steady_clock::now();
-  if (!anchor_log_time_) {
-    anchor_log_time_ = log_time;
-    anchor_wall_time_ = now;
-    return std::chrono::nanoseconds(0);
-  }
+  const ReplayClock::Anchor a = clock_->anchor(log_time, now);
   // In double and clamped, so a log whose times jump by centuries cannot overflow.
   const double elapsed =
-      std::clamp(static_cast<double>(log_time - *anchor_log_time_) / speed_, 0.0, kMaxWaitNs);
-  const auto due = anchor_wall_time_ + std::chrono::nanoseconds(static_cast<std::int64_t>(elapsed));
+      std::clamp(static_cast<double>(log_time - a.log_time) / speed_, 0.0, kMaxWaitNs);
+  const auto due = a.wall_time + std::chrono::nanoseconds(static_cast<std::int64_t>(elapsed));
   const auto wait = due - now;
   if (wait < -kLateSlack) {
-    anchor_log_time_ = log_time;
-    anchor_wall_time_ = now;
+    clock_->restart(log_time, now);
     return std::chrono::nanoseconds(0);
   }
   return wait <= kSlice ? std::chrono::nanoseconds(0) : wait;

@@ -23,6 +23,8 @@ class Yaml {
   void close() { --depth_; }
   void value(std::string_view key, double v) { line(key, python_float(v)); }
   void value(std::string_view key, long long v) { line(key, std::to_string(v)); }
+  void value(std::string_view key, unsigned long long v) { line(key, std::to_string(v)); }
+  void value(std::string_view key, bool v) { line(key, v ? "true" : "false"); }
   void value(std::string_view key, const char* s) { line(key, quoted_if_needed(s)); }
   // A fixed array: PyYAML's block list at the key's own indentation.
   void list(std::string_view key, const double* v, std::size_t n) {
@@ -34,6 +36,23 @@ class Yaml {
     }
   }
   void end_sample() { out_ << "---\n"; }
+  // A list of maps, each item's lines as `put` writes them at this level: PyYAML's block list.
+  template <typename Put>
+  void items(std::string_view key, std::size_t n, Put put) {
+    pad();
+    out_ << key << ":" << (n == 0 ? " []" : "") << "\n";
+    for (std::size_t i = 0; i < n; ++i) {
+      std::ostringstream item;
+      Yaml iy(item);
+      put(iy, i);
+      std::istringstream lines(item.str());
+      std::string text;
+      for (bool first = true; std::getline(lines, text); first = false) {
+        pad();
+        out_ << (first ? "- " : "  ") << text << "\n";
+      }
+    }
+  }
 
  private:
   void pad() {
@@ -158,12 +177,8 @@ void print(std::ostream& out, const nav_msgs_msg_dds__Odometry_& m) {
 
 void print(std::ostream& out, const tf2_msgs_msg_dds__TFMessage_& m) {
   Yaml y(out);
-  out << "transforms:\n";
-  for (std::uint32_t i = 0; i < m.transforms_._length; ++i) {
+  y.items("transforms", m.transforms_._length, [&](Yaml& iy, std::size_t i) {
     const auto& t = m.transforms_._buffer[i];
-    // A list item's first key shares the "- " line; the others line up under it.
-    std::ostringstream item;
-    Yaml iy(item);
     put_header(iy, t.header_);
     iy.value("child_frame_id", t.child_frame_id_);
     iy.open("transform");
@@ -171,12 +186,7 @@ void print(std::ostream& out, const tf2_msgs_msg_dds__TFMessage_& m) {
             t.transform_.translation_.z_);
     put_quaternion(iy, "rotation", t.transform_.rotation_);
     iy.close();
-    std::istringstream lines(item.str());
-    std::string line;
-    for (bool first = true; std::getline(lines, line); first = false) {
-      out << (first ? "- " : "  ") << line << "\n";
-    }
-  }
+  });
   y.end_sample();
 }
 
@@ -184,6 +194,37 @@ void print(std::ostream& out, const geometry_msgs_msg_dds__PoseStamped_& m) {
   Yaml y(out);
   put_header(y, m.header_);
   put_pose(y, m.pose_);
+  y.end_sample();
+}
+
+void print(std::ostream& out, const lrodom_msgs_msg_dds__Status_& m) {
+  Yaml y(out);
+  put_header(y, m.header_);
+  y.value("mode", static_cast<long long>(m.mode_));
+  y.value("mode_name", m.mode_name_);
+  y.value("scans", static_cast<unsigned long long>(m.scans_));
+  y.value("scans_per_s", m.scans_per_s_);
+  y.value("match_ratio", m.match_ratio_);
+  y.value("points_removed", static_cast<long long>(m.points_removed_));
+  y.value("overruns", static_cast<unsigned long long>(m.overruns_));
+  y.items("latencies", m.latencies_._length, [&](Yaml& iy, std::size_t i) {
+    const auto& l = m.latencies_._buffer[i];
+    iy.value("stage", l.stage_);
+    iy.value("p50_ms", l.p50_ms_);
+    iy.value("p99_ms", l.p99_ms_);
+    iy.value("scans", static_cast<long long>(l.scans_));
+  });
+  y.items("sensors", m.sensors_._length, [&](Yaml& iy, std::size_t i) {
+    const auto& s = m.sensors_._buffer[i];
+    iy.value("sensor", s.sensor_);
+    iy.value("rate_hz", s.rate_hz_);
+    iy.value("last_seen_age_s", s.last_seen_age_s_);
+    iy.value("silent", s.silent_);
+  });
+  y.items("counters", m.counters_._length, [&](Yaml& iy, std::size_t i) {
+    iy.value("name", m.counters_._buffer[i].name_);
+    iy.value("count", static_cast<unsigned long long>(m.counters_._buffer[i].count_));
+  });
   y.end_sample();
 }
 

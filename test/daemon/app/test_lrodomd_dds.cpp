@@ -1,7 +1,8 @@
 // What a DDS subscriber of lrodomd really receives: lrodom-echo, a separate program on loopback,
 // subscribes to the odometry and to tf during a replay at real-time rate and records what
 // arrives; every pose lrodomd wrote to --tum-out arrives on both, none lost, in order, with the
-// same numbers. lrodom-echo's own exits: --count, and a timeout with nothing received.
+// same numbers; the status says the mode, the stage latencies, the sensors and the counters, the
+// last one with every scan counted. lrodom-echo's own exits: --count, and a timeout with nothing received.
 
 #include <gtest/gtest.h>
 #include <sysexits.h>
@@ -49,21 +50,24 @@ TEST(LrodomdDds, SubscribersReceiveEveryPoseOfAPacedReplayInOrder) {
   const std::string daemon_tum = temp("daemon.tum");
   const std::string odometry_tum = temp("odometry.tum");
   const std::string tf_tum = temp("tf.tum");
-  // The subscribers first; the replay starts once both have matched, so they can miss nothing.
+  // The subscribers first; the replay starts once all three have matched, so they miss nothing.
   ChildProcess odometry(LRODOM_ECHO_PATH, {"--timeout", "5", "--tum", odometry_tum},
                         temp("odometry.out"));
   ChildProcess tf(LRODOM_ECHO_PATH, {"--topic", "tf", "--timeout", "5", "--tum", tf_tum},
                   temp("tf.out"));
+  ChildProcess status(LRODOM_ECHO_PATH, {"--topic", "status", "--timeout", "5"},
+                      temp("status.out"));
   ChildProcess daemon(LRODOMD_PATH,
                       {"--config", run().file("lrodomd.yaml"), "--replay-pcap",
                        run().file("lidar.pcap"), "--replay-candump", run().file("can.log"),
-                       "--rate", "1.0", "--wait-for-readers", "2", "--tum-out", daemon_tum},
+                       "--rate", "1.0", "--wait-for-readers", "3", "--tum-out", daemon_tum},
                       temp("daemon.out"));
-  ASSERT_TRUE(odometry.spawned() && tf.spawned() && daemon.spawned());
+  ASSERT_TRUE(odometry.spawned() && tf.spawned() && status.spawned() && daemon.spawned());
   ASSERT_EQ(daemon.wait_for(seconds(120)), 0) << daemon.output();
   EXPECT_TRUE(has(daemon.output(), "every reader acknowledged them")) << daemon.output();
   ASSERT_EQ(odometry.wait_for(seconds(30)), 0) << odometry.output();
   ASSERT_EQ(tf.wait_for(seconds(30)), 0) << tf.output();
+  ASSERT_EQ(status.wait_for(seconds(30)), 0) << status.output();
 
   const std::string written = read_file(daemon_tum);
   const eval::Trajectory poses = eval::read_tum_file(daemon_tum);  // strict: times increase
@@ -75,6 +79,18 @@ TEST(LrodomdDds, SubscribersReceiveEveryPoseOfAPacedReplayInOrder) {
       << odometry.output();
   // Printed as ros2 topic echo prints it.
   EXPECT_TRUE(has(odometry.output(), "  frame_id: odom\nchild_frame_id: base_link\npose:\n"));
+
+  // The status: each change of mode and once a second, the last one at the end of the run, with
+  // every scan counted.
+  const std::string statuses = status.output();
+  EXPECT_TRUE(has(statuses, "mode: 0\nmode_name: initialising\n")) << statuses;
+  EXPECT_TRUE(has(statuses, "mode: 1\nmode_name: lidar\n")) << statuses;
+  EXPECT_TRUE(has(statuses, "- stage: scan_to_output\n")) << statuses;
+  EXPECT_TRUE(has(statuses, "- sensor: imu\n")) << statuses;
+  EXPECT_TRUE(has(statuses, "- name: 'core: scans'\n")) << statuses;
+  const std::string scans = daemon.output().substr(daemon.output().find(" scans (") - 3, 3);
+  const std::string last = statuses.substr(statuses.rfind("header:"));
+  EXPECT_TRUE(has(last, "scans: " + std::to_string(std::stoi(scans)) + "\n")) << last;
   for (const std::string& f : {daemon_tum, odometry_tum, tf_tum}) std::remove(f.c_str());
 }
 
@@ -87,7 +103,7 @@ TEST(LrodomdDds, EchoStopsAtItsCountAndSaysWhenNothingCame) {
 
   ChildProcess bad(LRODOM_ECHO_PATH, {"--topic", "odom"}, temp("bad.out"));
   EXPECT_EQ(bad.wait_for(seconds(30)), EX_USAGE);
-  EXPECT_TRUE(has(bad.output(), "--topic: odom is not odometry, tf or imu_rate_pose"));
+  EXPECT_TRUE(has(bad.output(), "--topic: odom is not odometry, tf, status or imu_rate_pose"));
 
   ChildProcess three(LRODOM_ECHO_PATH, {"--count", "3", "--timeout", "20"}, temp("three.out"));
   ChildProcess daemon(LRODOMD_PATH,

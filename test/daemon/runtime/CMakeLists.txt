@@ -6,8 +6,9 @@ lrodom_target_warnings(test_daemon_runtime)
 gtest_discover_tests(test_daemon_runtime DISCOVERY_MODE PRE_TEST
                      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES TIMEOUT 900)
 
-# The supervisor's watches: threads' heartbeats and sensors' deliveries.
-add_executable(test_daemon_supervision test_heartbeat_monitor.cpp test_sensor_watch.cpp)
+# The supervisor's watches (threads' heartbeats, sensors' deliveries) and the status's figures.
+add_executable(test_daemon_supervision test_heartbeat_monitor.cpp test_sensor_watch.cpp
+                                       test_status_window.cpp)
 target_link_libraries(test_daemon_supervision PRIVATE lrodom_daemon_runtime GTest::gtest_main)
 lrodom_target_warnings(test_daemon_supervision)
 gtest_discover_tests(test_daemon_supervision DISCOVERY_MODE PRE_TEST)
