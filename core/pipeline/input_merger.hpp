@@ -15,7 +15,11 @@
 // placed scan_wait_ns after its end, so that the first IMU sample past its end comes before it
 // (the pipeline integrates the IMU up to the scan's end from the samples on both sides of it;
 // with the last one before the end alone it would hold that sample to the end). Two IMU
-// periods are enough: the sample past the end is less than one period after it.
+// periods are enough: the sample past the end is less than one period after it. Radar cycles
+// are placed scan_wait_ns after their time too: they keep their order with the scans (a scan
+// uses the cycles up to its end, and waits for those only, not for one measured just after it,
+// which would cost a radar list's time on the bus in latency), and the pipeline puts them back
+// among the IMU samples by time (it feeds the filter well behind the IMU).
 
 #include <array>
 #include <cstddef>

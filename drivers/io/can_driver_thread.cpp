@@ -1,5 +1,7 @@
 #include "drivers/io/can_driver_thread.hpp"
 
+#include <algorithm>
+
 #include <chrono>
 #include <ctime>
 #include <stdexcept>
@@ -120,23 +122,36 @@ void CanDriverThread::follow_buses(std::uint8_t drained) noexcept {
   // frames). A bus with nothing more waiting is complete up to now.
   const core::TimeNs now = detail::clock_now(CLOCK_REALTIME);
   const auto follow = [&](core::StreamWatermark* w, std::optional<std::uint8_t> bus,
-                          std::optional<core::TimeNs> newest) {
+                          std::optional<core::TimeNs> newest, auto complete_up_to) {
     if (w == nullptr || !bus) return;
     const bool bus_drained = *bus < 8 && (drained & (1u << *bus)) != 0;
     if (bus_drained) {
-      w->advance(now - config_.watermark_lookahead_ns);
+      w->advance(complete_up_to(now));
     } else if (newest) {
-      w->advance(*newest - config_.watermark_lookahead_ns);
+      w->advance(complete_up_to(*newest));
     }
   };
-  follow(watermarks_.radar, radar_bus_, radar_bus_newest_);
-  follow(watermarks_.imu, imu_bus_, imu_bus_newest_);
+  follow(watermarks_.radar, radar_bus_, radar_bus_newest_,
+         [this](core::TimeNs t) { return radar_complete_up_to(t); });
+  follow(watermarks_.imu, imu_bus_, imu_bus_newest_,
+         [this](core::TimeNs t) { return t - config_.watermark_lookahead_ns; });
 }
 
 void CanDriverThread::advance_watermarks(core::TimeNs bus_time) noexcept {
-  const core::TimeNs complete = bus_time - config_.watermark_lookahead_ns;
-  if (watermarks_.radar != nullptr) watermarks_.radar->advance(complete);
-  if (watermarks_.imu != nullptr) watermarks_.imu->advance(complete);
+  if (watermarks_.radar != nullptr) watermarks_.radar->advance(radar_complete_up_to(bus_time));
+  if (watermarks_.imu != nullptr) {
+    watermarks_.imu->advance(bus_time - config_.watermark_lookahead_ns);
+  }
+}
+
+core::TimeNs CanDriverThread::radar_complete_up_to(core::TimeNs bus_time) const noexcept {
+  const core::TimeNs longest = bus_time - config_.watermark_lookahead_ns;
+  const CanDispatcher* d = radar_bus_ ? dispatcher_of_bus_[*radar_bus_] : nullptr;
+  const smartmicro::RadarCycleAssembler* radar = d != nullptr ? d->radar() : nullptr;
+  if (radar == nullptr) return longest;
+  const std::optional<core::TimeNs> open = radar->open_cycle_time();
+  const core::TimeNs complete = open ? *open - 1 : bus_time - radar->config().latency_ns;
+  return std::max(complete, longest);
 }
 
 template <typename Ring, typename Item>

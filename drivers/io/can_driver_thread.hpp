@@ -4,8 +4,11 @@
 // RadarScans and ImuSamples into their rings. Live, a full ring drops the newest item, counted;
 // in replay the thread waits for room instead, so nothing is lost. With watermarks (the input
 // merger's, core/common/stream_watermark.hpp) it keeps each stream in time order and says how
-// far it is complete: the log read up to a frame at T holds every radar cycle measured and every
-// IMU sample taken by T - watermark_lookahead_ns.
+// far it is complete: the log read up to a frame at T holds every IMU sample taken by
+// T - watermark_lookahead_ns, and every radar cycle measured by T - the radar's latency unless a
+// cycle is being received, whose own time then holds the radar's watermark (a cycle's header
+// comes its latency after its measurement, so none not yet begun can be older). A cycle still
+// open after the look-ahead holds it no longer: it would be cut short and dropped anyway.
 
 #include <array>
 #include <chrono>
@@ -34,7 +37,8 @@ struct CanDriverConfig {
   bool wait_when_full = false;               // replay: back-pressure instead of dropping
   int poll_timeout_ms = 100;                 // bounds how long stop() waits for the thread
   std::string thread_name = "lrodom-can";    // at most 15 characters (Linux limit)
-  // A radar cycle's list is on the bus for tens of milliseconds after its measurement.
+  // The longest a radar cycle's list is on the bus after its measurement (tens of ms), and an
+  // IMU sample's frames after it was taken.
   core::TimeNs watermark_lookahead_ns = 60'000'000;
   // Live: each stream's watermark follows its own bus's frames, and the host clock while that
   // bus has nothing more waiting (frames are stamped on arrival), so a silent radar or IMU
@@ -125,6 +129,9 @@ class CanDriverThread {
   CanDriverStats local_stats_;
   bool ended_ = false;  // step(): wound up
   // The buses the radar and the IMU are on, and their newest frame in the current read (live).
+  // How far the radar's stream is complete with the bus read up to `bus_time`.
+  core::TimeNs radar_complete_up_to(core::TimeNs bus_time) const noexcept;
+
   std::optional<std::uint8_t> radar_bus_;
   std::optional<std::uint8_t> imu_bus_;
   std::optional<core::TimeNs> radar_bus_newest_;

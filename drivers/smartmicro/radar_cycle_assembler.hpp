@@ -88,6 +88,13 @@ class RadarCycleAssembler {
     return id >= config_.base_id && id - config_.base_id <= kMaxTargets;
   }
 
+  // The time of the cycle being received (its header seen, not yet complete or dropped), if any:
+  // the watermark of the radar's stream cannot pass it until it is done.
+  std::optional<core::TimeNs> open_cycle_time() const noexcept {
+    if (due_ == Due::kMux0) return std::nullopt;
+    return scans_[filling()].time_ns;
+  }
+
   const RadarCycleStats& stats() const noexcept { return stats_; }
   const RadarCycleConfig& config() const noexcept { return config_; }
 

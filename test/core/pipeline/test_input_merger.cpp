@@ -110,6 +110,37 @@ TEST(InputMerger, AScanWaitsForTheImuSamplePastItsEnd) {
   EXPECT_EQ(held.drain(waiting), (std::vector<Item>{{kImu, 108}}));
 }
 
+TEST(InputMerger, AScanWaitsForTheRadarCyclesUpToItsEndOnly) {
+  // Radar cycles are on the scans' shifted line: a cycle measured at 103, just after a scan
+  // ending at 100, comes after the scan, and the scan does not wait for it to arrive.
+  Queues q;
+  q.items[0] = {95, 100, 105, 110, 115};
+  q.items[1] = {97};
+  q.items[2] = {100};
+  q.watermarks = {115, 100, 100};  // the radar complete up to 100: the cycle at 103 still coming
+  InputMerger merger(10);
+  // The cycle at 97 is placed at 107, between the IMU samples at 105 and 110; the IMU sample at
+  // 115 waits for the radar to be complete up to 105.
+  EXPECT_EQ(q.drain(merger), (std::vector<Item>{{kImu, 95},
+                                                {kImu, 100},
+                                                {kImu, 105},
+                                                {kRadar, 97},
+                                                {kImu, 110},
+                                                {kLidar, 100}}));
+  // A radar complete only up to 99 might still deliver a cycle the scan uses: it waits.
+  Queues held;
+  held.items[0] = {115};
+  held.items[2] = {100};
+  held.watermarks = {115, 99, 100};
+  InputMerger waiting(10);
+  EXPECT_TRUE(held.drain(waiting).empty());
+  held.watermarks[1] = 100;
+  EXPECT_EQ(held.drain(waiting), (std::vector<Item>{{kLidar, 100}}));
+  held.watermarks[1] = 105;  // both placed streams now complete up to 115 on the shifted line
+  held.watermarks[2] = 105;
+  EXPECT_EQ(held.drain(waiting), (std::vector<Item>{{kImu, 115}}));
+}
+
 TEST(InputMerger, CountsAProducerThatBrokeItsWatermark) {
   Queues q;
   q.items[0] = {10, 20};

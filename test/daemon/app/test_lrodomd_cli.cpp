@@ -174,7 +174,12 @@ struct NotifiedDaemon {
 
 TEST(LrodomdCli, SigtermMidReplayExitsZeroWithAWholeFileTellingSystemdEachStep) {
   const std::string tum = temp("sigterm.tum");
+  // A budget no build misses (a sanitizer's can take the core past the default's 50 ms): the
+  // watchdog here is petted for the threads' progress alone.
+  const std::string config = temp("sigterm.yaml");
+  write_file(config, read_file(run().file("lrodomd.yaml")) + "runtime: {scan_budget_ms: 5000}\n");
   std::vector<std::string> args = replay_args(tum);
+  args[1] = config;
   args.insert(args.end(), {"--rate", "1.0"});
   NotifiedDaemon n(args, "sigterm");
   ChildProcess& p = n.daemon;
@@ -205,6 +210,7 @@ TEST(LrodomdCli, SigtermMidReplayExitsZeroWithAWholeFileTellingSystemdEachStep) 
   EXPECT_GT(lines, 10);   // 5 s of poses after the 2 s of initialisation, less a margin
   EXPECT_LT(lines, 100);  // not the whole 12 s
   std::filesystem::remove(tum);
+  std::filesystem::remove(config);
 }
 
 TEST(LrodomdCli, ACoreOverItsBudgetStopsPettingTheWatchdog) {

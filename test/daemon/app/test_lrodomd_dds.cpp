@@ -47,6 +47,7 @@ const sim::test::RunDir& run() {
 
 TEST(LrodomdDds, SubscribersReceiveEveryPoseOfAPacedReplayInOrder) {
   lrodom::test::use_loopback_dds();
+  run();  // simulated before the subscribers start their timeouts (slow in a sanitizer's build)
   const std::string daemon_tum = temp("daemon.tum");
   const std::string odometry_tum = temp("odometry.tum");
   const std::string tf_tum = temp("tf.tum");
@@ -96,6 +97,7 @@ TEST(LrodomdDds, SubscribersReceiveEveryPoseOfAPacedReplayInOrder) {
 
 TEST(LrodomdDds, EchoStopsAtItsCountAndSaysWhenNothingCame) {
   lrodom::test::use_loopback_dds();
+  run();
   ChildProcess nothing(LRODOM_ECHO_PATH, {"--timeout", "0.5"}, temp("nothing.out"));
   EXPECT_EQ(nothing.wait_for(seconds(30)), 1);
   EXPECT_TRUE(has(nothing.output(), "0 samples on rt/lrodom/odometry")) << nothing.output();

@@ -54,9 +54,9 @@ Replayed replay_all(const sim::test::RunDir& run) {
   return r;
 }
 
-// By time (a scan placed two IMU periods after its end), then IMU < radar < LiDAR; and every
-// scan but one after the log's last sample comes after the first IMU sample past its end, which
-// the pipeline integrates up to the end.
+// By time (a scan and a radar cycle placed two IMU periods after their times), then
+// IMU < radar < LiDAR; and every scan but one after the log's last sample comes after the first
+// IMU sample past its end, which the pipeline integrates up to the end.
 void expect_merger_order(const std::vector<Handed>& order) {
   constexpr core::TimeNs kWait = 10'000'000;  // two periods of the simulator's 200 Hz IMU
   core::TimeNs newest_imu = 0;
@@ -67,8 +67,8 @@ void expect_merger_order(const std::vector<Handed>& order) {
   core::TimeNs last_imu = 0;
   for (Handed& h : placed) {
     if (h.second == InputStream::kImu) last_imu = h.first;
-    if (h.second != InputStream::kLidar) continue;
-    if (h.first < newest_imu) {
+    if (h.second == InputStream::kImu) continue;
+    if (h.second == InputStream::kLidar && h.first < newest_imu) {
       EXPECT_GT(last_imu, h.first) << "scan ending at " << h.first;
     }
     h.first += kWait;

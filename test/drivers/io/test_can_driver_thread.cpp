@@ -125,6 +125,72 @@ TEST(CanDriverThread, WatermarksFollowTheLogAndRefuseWhatComesBehindThem) {
   std::filesystem::remove(log);
 }
 
+// Hands over one frame per read, so a test sees the watermarks after each frame.
+class OneFrameAtATime final : public CanFrameSource {
+ public:
+  explicit OneFrameAtATime(std::vector<can::CanFrame> frames) : frames_(std::move(frames)) {}
+  CanSourceRead read(std::span<can::CanFrame> out, int) noexcept override {
+    if (next_ == frames_.size()) return {CanSourceStatus::kEnd, 0, 0};
+    out[0] = frames_[next_++];
+    return {CanSourceStatus::kFrames, 1, 0};
+  }
+  void copy_counters(CanSourceCounters&) const noexcept override {}
+
+ private:
+  std::vector<can::CanFrame> frames_;
+  std::size_t next_ = 0;
+};
+
+// A cycle's header comes the radar's latency after its measurement, so with no cycle being
+// received the radar is complete up to the bus time less that latency; a cycle being received
+// holds the watermark below its own time until it is complete; one left open longer than the
+// look-ahead holds it no longer.
+TEST(CanDriverThread, AnOpenRadarCycleHoldsTheRadarWatermarkAtItsTime) {
+  constexpr core::TimeNs kMs = core::kNsPerMs;
+  constexpr core::TimeNs t0 = 1'800'000'000LL * core::kNsPerSec;
+  constexpr core::TimeNs kLatency = 5 * kMs;
+  std::vector<can::CanFrame> frames;
+  const auto other_node = [&](core::TimeNs t) {
+    frames.push_back(test::smartmicro::classic_frame(0x123, {1, 2, 3, 4, 5, 6, 7, 8}, t));
+  };
+  other_node(t0 + 90 * kMs);
+  std::vector<test::smartmicro::Target> targets(3);
+  for (std::size_t i = 0; i < targets.size(); ++i) targets[i].range_m = 10.0 + static_cast<double>(i);
+  // Header frames at 100, 101, 102 ms, then the targets' two frames each, 1 ms apart: done at 108.
+  const auto cycle =
+      test::smartmicro::cycle_frames(0x400, {}, targets, t0 + 100 * kMs, 1 * kMs);
+  ASSERT_EQ(cycle.size(), 9u);
+  frames.insert(frames.end(), cycle.begin(), cycle.end());
+  other_node(t0 + 130 * kMs);
+  // A second cycle cut short: its header, then nothing of it for longer than the look-ahead.
+  const auto cut = test::smartmicro::cycle_frames(0x400, {}, targets, t0 + 200 * kMs, 1 * kMs);
+  frames.insert(frames.end(), cut.begin(), cut.begin() + 3);
+  other_node(t0 + 250 * kMs);
+  other_node(t0 + 280 * kMs);
+
+  CanDriverConfig config = one_bus();
+  config.buses[0].radar->latency_ns = kLatency;
+  RadarScanRing radar(8);
+  ImuSampleRing imu(8);
+  core::StreamWatermark radar_watermark, imu_watermark;
+  CanDriverThread driver(config, std::make_unique<OneFrameAtATime>(frames), radar, imu,
+                         {&radar_watermark, &imu_watermark});
+  std::vector<core::TimeNs> after;  // the radar watermark after each frame, from t0
+  while (driver.step(0)) after.push_back(radar_watermark.watermark() - t0);
+  ASSERT_EQ(after.size(), frames.size());
+  EXPECT_EQ(after[0], 85 * kMs);      // nothing open: 90 ms less the latency
+  EXPECT_EQ(after[1], 95 * kMs - 1);  // the header at 100: a cycle measured at 95 is coming
+  EXPECT_EQ(after[8], 95 * kMs - 1);  // still open at 107, one frame short
+  EXPECT_EQ(after[9], 103 * kMs);     // complete at 108: the bus less the latency again
+  EXPECT_EQ(after[10], 125 * kMs);    // 130 less the latency
+  EXPECT_EQ(after[11], 195 * kMs - 1);  // the cut cycle's header at 200
+  EXPECT_EQ(after[14], 195 * kMs - 1);  // 250: open 50 ms, within the 60 ms look-ahead
+  EXPECT_EQ(after[15], 220 * kMs);      // 280: past it, the look-ahead's bound
+  std::size_t cycles = 0;
+  for (; radar.try_front() != nullptr; radar.release()) ++cycles;
+  EXPECT_EQ(cycles, 1u);
+}
+
 TEST(CanDriverThread, LiveFullRingsDropTheNewestAndCountThem) {
   const test::MixedBus stream = test::mixed_bus(10);
   const std::string log = write_log(stream, "lrodom-can-drop");
