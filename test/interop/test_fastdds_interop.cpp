@@ -50,8 +50,22 @@ TEST(FastDdsInterop, AFastDdsSubscriberDecodesEveryPoseOfAReplay) {
   const std::string daemon_tum = temp("daemon.tum");
   const std::string odometry_tum = temp("odometry.tum");
   const std::string tf_tum = temp("tf.tum");
+  // Fast DDS 2.9.1 (Debian's) deletes the DataReader its statistics module made through the
+  // wrong type (AddressSanitizer: new-delete-type-mismatch in RTPSReader::~RTPSReader, the object
+  // a StatisticsReaderImpl): the library's defect, seen only in a sanitizer's build. The
+  // subscriber, and only it, runs with that one check off; lrodomd keeps every check.
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  const std::string saved_asan = asan != nullptr ? asan : "";
+  ::setenv("ASAN_OPTIONS",
+           (saved_asan.empty() ? "" : saved_asan + ":").append("new_delete_type_mismatch=0").c_str(),
+           1);
   ChildProcess subscriber(FASTDDS_SUBSCRIBER_PATH, {domain, odometry_tum, tf_tum, "5"},
                           temp("subscriber.out"));
+  if (asan != nullptr) {
+    ::setenv("ASAN_OPTIONS", saved_asan.c_str(), 1);
+  } else {
+    ::unsetenv("ASAN_OPTIONS");
+  }
   // Its two readers matched first, so that they miss nothing.
   ChildProcess daemon(LRODOMD_PATH,
                       {"--config", run.file("lrodomd.yaml"), "--replay-pcap",
