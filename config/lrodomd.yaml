@@ -214,6 +214,3 @@ dds:
   frames:                       # tf frame ids
     odom: odom                  # the odometry's fixed frame: the pose and its covariance
     base: base_link             # the body (the IMU's frame): the twist and its covariance
-  topics:                       # the optional ones
-    imu_rate_pose: false        # rt/lrodom/imu_rate_pose: the pose at IMU rate (PoseStamped)
-    points: false               # rt/lrodom/points: the cloud the odometry used (PointCloud2)

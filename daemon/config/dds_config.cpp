@@ -34,12 +34,6 @@ DdsConfig read_dds(YamlMap& m) {
     }
     frames.finish();
   }
-  {
-    YamlMap topics = m.map("topics");
-    c.imu_rate_pose = topics.boolean("imu_rate_pose", c.imu_rate_pose);
-    c.points = topics.boolean("points", c.points);
-    topics.finish();
-  }
   m.finish();
   return c;
 }

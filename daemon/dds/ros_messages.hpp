@@ -26,11 +26,9 @@ void fill_odometry(const core::LioOutput& out, nav_msgs_msg_dds__Odometry_& msg)
 // odom -> base_link as tf has it: the body's pose in odom.
 void fill_transform(const core::LioOutput& out,
                     geometry_msgs_msg_dds__TransformStamped_& msg) noexcept;
-void fill_pose(const core::PropagatedPose& pose, geometry_msgs_msg_dds__PoseStamped_& msg) noexcept;
 
 // The pose of a received sample, for trajectories.
 eval::StampedPose pose_of(const nav_msgs_msg_dds__Odometry_& msg) noexcept;
 eval::StampedPose pose_of(const geometry_msgs_msg_dds__TransformStamped_& msg) noexcept;
-eval::StampedPose pose_of(const geometry_msgs_msg_dds__PoseStamped_& msg) noexcept;
 
 }  // namespace lrodom::daemon

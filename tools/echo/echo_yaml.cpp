@@ -190,13 +190,6 @@ void print(std::ostream& out, const tf2_msgs_msg_dds__TFMessage_& m) {
   y.end_sample();
 }
 
-void print(std::ostream& out, const geometry_msgs_msg_dds__PoseStamped_& m) {
-  Yaml y(out);
-  put_header(y, m.header_);
-  put_pose(y, m.pose_);
-  y.end_sample();
-}
-
 void print(std::ostream& out, const lrodom_msgs_msg_dds__Status_& m) {
   Yaml y(out);
   put_header(y, m.header_);

@@ -30,10 +30,10 @@ using namespace lrodom;
 using namespace lrodom::daemon;
 
 constexpr const char* kUsage =
-    "usage: lrodom-echo [--topic odometry|tf|status|imu_rate_pose] [--count N] [--timeout S]\n"
+    "usage: lrodom-echo [--topic odometry|tf|status] [--count N] [--timeout S]\n"
     "                   [--tum F] [--config FILE]\n"
     "  --topic    what to read (default odometry): rt/lrodom/odometry, rt/tf,\n"
-    "             rt/lrodom/status (the last one at once: it is latched), rt/lrodom/imu_rate_pose\n"
+    "             rt/lrodom/status (the last one at once: it is latched)\n"
     "  --count    exit after N samples\n"
     "  --timeout  exit once S seconds pass with no sample (default: wait until SIGINT)\n"
     "  --tum      write each sample's pose as a TUM line (t x y z qx qy qz qw), flushed\n"
@@ -67,8 +67,8 @@ Options parse(int argc, char** argv) {
     if (i + 1 >= argc) usage_error(a + " needs a value");
     const std::string v = argv[++i];
     if (a == "--topic") {
-      if (v != "odometry" && v != "tf" && v != "status" && v != "imu_rate_pose") {
-        usage_error("--topic: " + v + " is not odometry, tf, status or imu_rate_pose");
+      if (v != "odometry" && v != "tf" && v != "status") {
+        usage_error("--topic: " + v + " is not odometry, tf or status");
       }
       o.topic = v;
     } else if (a == "--count") {
@@ -194,19 +194,11 @@ int main(int argc, char** argv) {
               record(pose_of(m.transforms_._buffer[i]));
             }
           });
-    } else if (o.topic == "status") {
+    } else {
       topic = kStatusTopic;
       taken = read_samples<lrodom_msgs_msg_dds__Status_>(
           participant.handle(), lrodom_msgs_msg_dds__Status__desc, topic, ros_latched_qos(), o,
           [&](const lrodom_msgs_msg_dds__Status_& m) { echo::print(std::cout, m); });
-    } else {
-      topic = kImuRatePoseTopic;
-      taken = read_samples<geometry_msgs_msg_dds__PoseStamped_>(
-          participant.handle(), geometry_msgs_msg_dds__PoseStamped__desc, topic,
-          ros_default_qos(), o, [&](const geometry_msgs_msg_dds__PoseStamped_& m) {
-            echo::print(std::cout, m);
-            record(pose_of(m));
-          });
     }
   } catch (const DdsError& e) {
     std::fprintf(stderr, "lrodom-echo: %s\n", e.what());

@@ -105,7 +105,7 @@ TEST(LrodomdDds, EchoStopsAtItsCountAndSaysWhenNothingCame) {
 
   ChildProcess bad(LRODOM_ECHO_PATH, {"--topic", "odom"}, temp("bad.out"));
   EXPECT_EQ(bad.wait_for(seconds(30)), EX_USAGE);
-  EXPECT_TRUE(has(bad.output(), "--topic: odom is not odometry, tf, status or imu_rate_pose"));
+  EXPECT_TRUE(has(bad.output(), "--topic: odom is not odometry, tf or status"));
 
   ChildProcess three(LRODOM_ECHO_PATH, {"--count", "3", "--timeout", "20"}, temp("three.out"));
   ChildProcess daemon(LRODOMD_PATH,

@@ -20,8 +20,6 @@ TEST(DdsConfig, AbsentSectionPublishesInRosFramesOnTheRosDomain) {
   EXPECT_TRUE(c.dds.cyclone_xml.empty());     // CYCLONEDDS_URI decides
   EXPECT_EQ(c.dds.odom_frame, "odom");
   EXPECT_EQ(c.dds.base_frame, "base_link");
-  EXPECT_FALSE(c.dds.imu_rate_pose);
-  EXPECT_FALSE(c.dds.points);
 }
 
 TEST(DdsConfig, WrittenValuesReachTheirFields) {
@@ -29,15 +27,12 @@ TEST(DdsConfig, WrittenValuesReachTheirFields) {
   domain_id: 42
   cyclone_xml: /etc/lrodom/cyclonedds.xml
   frames: {odom: map_odom, base: imu_link}
-  topics: {imu_rate_pose: true, points: true}
 )",
                                        "test.yaml");
   EXPECT_EQ(c.dds.domain_id, 42u);
   EXPECT_EQ(c.dds.cyclone_xml, "/etc/lrodom/cyclonedds.xml");
   EXPECT_EQ(c.dds.odom_frame, "map_odom");
   EXPECT_EQ(c.dds.base_frame, "imu_link");
-  EXPECT_TRUE(c.dds.imu_rate_pose);
-  EXPECT_TRUE(c.dds.points);
   EXPECT_FALSE(parse_config(kSimulatorSensors + "dds: {enabled: false}\n", "t").dds.enabled);
 }
 
@@ -54,7 +49,7 @@ TEST(DdsConfig, BadValuesNameTheirKey) {
   EXPECT_TRUE(has(error("dds: {frames: {base: ''}}\n"), "dds.frames.base: \"\" is not allowed"));
   EXPECT_TRUE(has(error("dds: {frames: {base: odom}}\n"),
                   "dds.frames.base: \"odom\" is not allowed (the same frame as odom)"));
-  EXPECT_TRUE(has(error("dds: {topics: {pointcloud: true}}\n"), "dds.topics.pointcloud"));
+  EXPECT_TRUE(has(error("dds: {topics: {points: true}}\n"), "dds.topics: unknown key"));
   EXPECT_TRUE(has(error("dds: {enabled: maybe}\n"), "dds.enabled: maybe"));
 }
 

@@ -83,16 +83,6 @@ TEST(RosMessages, TransformIsTheBodysPoseInOdomAndPosesReadBack) {
     EXPECT_EQ(p.position, out.position);
     EXPECT_EQ(p.orientation.coeffs(), out.orientation.coeffs());
   }
-
-  core::PropagatedPose imu;
-  imu.time_ns = 1'500'000'000;
-  imu.position = {-1.0, 0.0, 0.5};
-  imu.orientation = out.orientation;
-  geometry_msgs_msg_dds__PoseStamped_ ps{};
-  fill_pose(imu, ps);
-  const eval::StampedPose back = pose_of(ps);
-  EXPECT_EQ(back.time_ns, 1'500'000'000);
-  EXPECT_EQ(back.position, imu.position);
 }
 
 }  // namespace
