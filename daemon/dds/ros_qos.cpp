@@ -21,10 +21,6 @@ Qos ros_default_qos() { return profile(DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_
 
 Qos ros_tf_qos() { return profile(DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_VOLATILE, 100); }
 
-Qos ros_sensor_data_qos() {
-  return profile(DDS_RELIABILITY_BEST_EFFORT, DDS_DURABILITY_VOLATILE, 5);
-}
-
 Qos ros_latched_qos() {
   return profile(DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_TRANSIENT_LOCAL, 1);
 }

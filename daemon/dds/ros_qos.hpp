@@ -13,12 +13,10 @@ struct QosDeleter {
 };
 using Qos = std::unique_ptr<dds_qos_t, QosDeleter>;
 
-// rmw_qos_profile_default: reliable, volatile, keep last 10 (odometry, poses).
+// rmw_qos_profile_default: reliable, volatile, keep last 10 (the odometry).
 Qos ros_default_qos();
 // tf2_ros's broadcaster and listener on /tf: reliable, volatile, keep last 100.
 Qos ros_tf_qos();
-// rmw_qos_profile_sensor_data: best effort, volatile, keep last 5 (point clouds).
-Qos ros_sensor_data_qos();
 // A latched state (like /tf_static): reliable, transient local, keep last 1; a reader that
 // joins late gets the last sample at once (lrodom's status).
 Qos ros_latched_qos();
