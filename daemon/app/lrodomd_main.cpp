@@ -167,7 +167,12 @@ int run(const CommandLine& cl) {
       spdlog::error("--wait-for-readers: {} turns DDS off (dds.enabled: false)", cl.config_path);
       return EX_USAGE;
     }
-    if (!wait_for_readers(*runtime->dds(), cl.wait_for_readers, signals)) return EX_OK;
+    try {
+      if (!wait_for_readers(*runtime->dds(), cl.wait_for_readers, signals)) return EX_OK;
+    } catch (const DdsError& e) {
+      spdlog::error("{}", e.what());
+      return EX_UNAVAILABLE;
+    }
   }
   if (config.runtime.lock_memory) {
     if (const std::string w = lock_memory(); !w.empty()) spdlog::warn("{}", w);

@@ -111,11 +111,13 @@ std::uint32_t DdsOutput::matched_readers() const {
 }
 
 bool DdsOutput::wait_for_acknowledgements(dds_duration_t timeout) const {
-  // Both writers share the deadline: the odometry first, then what is left for tf.
+  // The writers share the deadline, each waited for with what is left of it.
   const dds_time_t deadline = dds_time() + timeout;
-  if (dds_wait_for_acks(odometry_writer_, timeout) != DDS_RETCODE_OK) return false;
-  const dds_duration_t left = deadline - dds_time();
-  return dds_wait_for_acks(tf_writer_, left > 0 ? left : 0) == DDS_RETCODE_OK;
+  for (const dds_entity_t w : {odometry_writer_, tf_writer_, status_writer_}) {
+    const dds_duration_t left = deadline - dds_time();
+    if (dds_wait_for_acks(w, left > 0 ? left : 0) != DDS_RETCODE_OK) return false;
+  }
+  return true;
 }
 
 }  // namespace lrodom::daemon

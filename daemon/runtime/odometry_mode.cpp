@@ -2,7 +2,11 @@
 
 namespace lrodom::daemon {
 
-OdometryMode mode_of(const core::LioOutput& out) noexcept {
+OdometryMode mode_of(const core::LioOutput& out, OdometryMode previous) noexcept {
+  if (!out.valid && (out.status & core::kLioTimeJump) != 0 &&
+      (out.status & core::kLioInitializing) == 0) {
+    return previous;
+  }
   if (!out.valid) {
     return (out.status & core::kLioInitializing) != 0 ? OdometryMode::kInitialising
                                                       : OdometryMode::kFailed;

@@ -30,6 +30,8 @@ inline constexpr std::array<core::EnumName<OdometryMode>, 6> kOdometryModeNames{
     {"failed", OdometryMode::kFailed},
 }};
 
-OdometryMode mode_of(const core::LioOutput& out) noexcept;
+// `previous`: the mode before this scan, kept through a scan the filter dropped as older than its
+// time (no pose this scan, but nothing lost).
+OdometryMode mode_of(const core::LioOutput& out, OdometryMode previous) noexcept;
 
 }  // namespace lrodom::daemon

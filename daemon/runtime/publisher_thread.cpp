@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <new>
 #include <stdexcept>
 
 #include "drivers/io/socket_options.hpp"
@@ -100,20 +101,26 @@ void PublisherThread::publish(const CoreOutput& out) noexcept {
     local_stats_.latency_ms_p99 = 1e-6 * latency_.quantile_ns(0.99);
     local_stats_.latency_ms_max = 1e-6 * static_cast<double>(latency_max_ns_);
   }
-  const OdometryMode mode = mode_of(lio);
+  const OdometryMode mode = mode_of(lio, local_stats_.mode);
   window_.add(out, mode, latency);
   if (track_mode(lio, mode)) publish_status();
 }
 
 void PublisherThread::publish_status() noexcept {
   next_status_ = std::chrono::steady_clock::now() + kStatusPeriod;
-  SupervisorStatus supervisor;
-  {
-    const std::lock_guard lock(posted_mutex_);
-    supervisor = posted_;
+  try {
+    SupervisorStatus supervisor;
+    {
+      const std::lock_guard lock(posted_mutex_);
+      supervisor = posted_;
+    }
+    // The status is built, unlike the poses, in memory of its own: a failure to allocate costs
+    // this status only (counted), never the thread.
+    const StatusReport report = window_.report(supervisor);
+    if (dds_ != nullptr) dds_->publish(report, local_stats_.dds);
+  } catch (const std::bad_alloc&) {
+    ++local_stats_.dds.write_errors;
   }
-  const StatusReport report = window_.report(supervisor);
-  if (dds_ != nullptr) dds_->publish(report, local_stats_.dds);
 }
 
 }  // namespace lrodom::daemon

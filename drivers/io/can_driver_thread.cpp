@@ -32,6 +32,11 @@ CanDriverThread::CanDriverThread(const CanDriverConfig& config,
     }
     dispatchers_.emplace_back(bus);
     dispatcher_of_bus_[bus.bus] = &dispatchers_.back();
+    if (bus.radar && radar_bus_) {
+      // The radar's watermark follows one radar's open cycle.
+      throw std::invalid_argument("can: a radar on bus " + std::to_string(*radar_bus_) +
+                                  " and another on bus " + std::to_string(bus.bus));
+    }
     if (bus.radar) radar_bus_ = bus.bus;
     if (bus.imu) imu_bus_ = bus.bus;
   }
@@ -108,8 +113,7 @@ void CanDriverThread::handle(const can::CanFrame& frame) noexcept {
       break;
   }
   if (!config_.watermarks_follow_clock) {
-    // A log holds every bus in one time order: each frame completes both streams up to it.
-    advance_watermarks(frame.time_ns);
+    advance_watermarks(frame);
     return;
   }
   if (frame.bus == radar_bus_) radar_bus_newest_ = frame.time_ns;
@@ -137,11 +141,17 @@ void CanDriverThread::follow_buses(std::uint8_t drained) noexcept {
          [this](core::TimeNs t) { return t - config_.watermark_lookahead_ns; });
 }
 
-void CanDriverThread::advance_watermarks(core::TimeNs bus_time) noexcept {
-  if (watermarks_.radar != nullptr) watermarks_.radar->advance(radar_complete_up_to(bus_time));
-  if (watermarks_.imu != nullptr) {
-    watermarks_.imu->advance(bus_time - config_.watermark_lookahead_ns);
+void CanDriverThread::advance_watermarks(const can::CanFrame& frame) noexcept {
+  // A log is in one time order within each interface, and across interfaces to well within the
+  // look-ahead (candump reads its sockets in turn): any frame completes both streams up to the
+  // look-ahead; the radar's own bus's frames complete its stream as its open cycle allows.
+  const core::TimeNs lookahead = frame.time_ns - config_.watermark_lookahead_ns;
+  if (watermarks_.radar != nullptr) {
+    watermarks_.radar->advance(radar_bus_ && frame.bus == *radar_bus_
+                                   ? radar_complete_up_to(frame.time_ns)
+                                   : lookahead);
   }
+  if (watermarks_.imu != nullptr) watermarks_.imu->advance(lookahead);
 }
 
 core::TimeNs CanDriverThread::radar_complete_up_to(core::TimeNs bus_time) const noexcept {

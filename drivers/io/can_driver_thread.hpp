@@ -5,10 +5,12 @@
 // in replay the thread waits for room instead, so nothing is lost. With watermarks (the input
 // merger's, core/common/stream_watermark.hpp) it keeps each stream in time order and says how
 // far it is complete: the log read up to a frame at T holds every IMU sample taken by
-// T - watermark_lookahead_ns, and every radar cycle measured by T - the radar's latency unless a
-// cycle is being received, whose own time then holds the radar's watermark (a cycle's header
-// comes its latency after its measurement, so none not yet begun can be older). A cycle still
-// open after the look-ahead holds it no longer: it would be cut short and dropped anyway.
+// T - watermark_lookahead_ns, and every radar cycle measured by T - watermark_lookahead_ns; and
+// the radar's bus read up to T (its frames come in order: one socket, or one interface of a log)
+// holds every cycle measured by T - the radar's latency unless a cycle is being received, whose
+// own time then holds the radar's watermark (a cycle's header comes its latency after its
+// measurement, so none not yet begun can be older). A cycle still open after the look-ahead
+// holds it no longer: it would be cut short and dropped anyway.
 
 #include <array>
 #include <chrono>
@@ -106,10 +108,12 @@ class CanDriverThread {
   bool read_once(int timeout_ms) noexcept;  // false: the source has ended
   void wind_up() noexcept;                  // the final counts
   void handle(const can::CanFrame& frame) noexcept;
-  // Replay: the log has been read up to bus_time: what is complete by then.
-  void advance_watermarks(core::TimeNs bus_time) noexcept;
+  // Replay: the log has been read up to `frame`: what is complete by then.
+  void advance_watermarks(const can::CanFrame& frame) noexcept;
   // Live, after a read: each stream's watermark from its own bus (drained: CanSourceRead's).
   void follow_buses(std::uint8_t drained) noexcept;
+  // How far the radar's stream is complete with its bus read up to `bus_time`.
+  core::TimeNs radar_complete_up_to(core::TimeNs bus_time) const noexcept;
   enum class Push : std::uint8_t { kPushed, kDropped, kLate, kStopped };
   template <typename Ring, typename Item>
   Push push(Ring& ring, const Item& item, core::StreamWatermark* watermark) noexcept;
@@ -129,9 +133,6 @@ class CanDriverThread {
   CanDriverStats local_stats_;
   bool ended_ = false;  // step(): wound up
   // The buses the radar and the IMU are on, and their newest frame in the current read (live).
-  // How far the radar's stream is complete with the bus read up to `bus_time`.
-  core::TimeNs radar_complete_up_to(core::TimeNs bus_time) const noexcept;
-
   std::optional<std::uint8_t> radar_bus_;
   std::optional<std::uint8_t> imu_bus_;
   std::optional<core::TimeNs> radar_bus_newest_;

@@ -78,7 +78,11 @@ class Yaml {
                        std::string_view("[]{},#&*!|>'\"%@`").find(text.front()) ==
                            std::string_view::npos &&
                        text.front() != ' ' && text.back() != ' ' && text.back() != ':';
-    return plain ? text : "'" + text + "'";
+    if (plain) return text;
+    // In single quotes a quote is written twice.
+    std::string quoted = "'";
+    for (const char c : text) quoted += c == '\'' ? std::string("''") : std::string(1, c);
+    return quoted + "'";
   }
 
   std::ostream& out_;

@@ -194,7 +194,9 @@ TEST(LrodomdCli, SigtermMidReplayExitsZeroWithAWholeFileTellingSystemdEachStep) 
     if (auto m = n.manager.next(std::chrono::milliseconds(100))) running.push_back(*m);
   }
   const auto pets = std::count(running.begin(), running.end(), "WATCHDOG=1");
-  EXPECT_GE(pets, 10) << p.output();  // 7 s at one per 0.5 s, less the ones a check can miss
+  // The supervisor checks every 200 ms and pets once half the 1 s timeout has passed: a pet
+  // every 0.6 s, 11 or 12 in 7 s; a loaded host's slower checks give fewer.
+  EXPECT_GE(pets, 8) << p.output();
   EXPECT_TRUE(any_has(running, "STATUS=odometry: lidar;")) << p.output();
   ASSERT_FALSE(p.wait_for(std::chrono::milliseconds(0)).has_value()) << p.output();
   p.signal(SIGTERM);

@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -89,9 +90,11 @@ TEST(LrodomdDds, SubscribersReceiveEveryPoseOfAPacedReplayInOrder) {
   EXPECT_TRUE(has(statuses, "- stage: scan_to_output\n")) << statuses;
   EXPECT_TRUE(has(statuses, "- sensor: imu\n")) << statuses;
   EXPECT_TRUE(has(statuses, "- name: 'core: scans'\n")) << statuses;
-  const std::string scans = daemon.output().substr(daemon.output().find(" scans (") - 3, 3);
+  std::smatch scans;
+  const std::string daemon_log = daemon.output();
+  ASSERT_TRUE(std::regex_search(daemon_log, scans, std::regex("([0-9]+) scans \\(")));
   const std::string last = statuses.substr(statuses.rfind("header:"));
-  EXPECT_TRUE(has(last, "scans: " + std::to_string(std::stoi(scans)) + "\n")) << last;
+  EXPECT_TRUE(has(last, "scans: " + scans[1].str() + "\n")) << last;
   for (const std::string& f : {daemon_tum, odometry_tum, tf_tum}) std::remove(f.c_str());
 }
 

@@ -64,19 +64,23 @@ TEST(StatusWindow, QuantilesOverTheWindowThenANewWindow) {
 TEST(OdometryMode, FromTheOutputsValidityStatusAndUpdates) {
   core::LioOutput out;
   out.status = core::kLioInitializing;
-  EXPECT_EQ(mode_of(out), OdometryMode::kInitialising);
+  EXPECT_EQ(mode_of(out, OdometryMode::kLidar), OdometryMode::kInitialising);
   out.status = 0;
-  EXPECT_EQ(mode_of(out), OdometryMode::kFailed);  // no pose, not starting
+  EXPECT_EQ(mode_of(out, OdometryMode::kLidar), OdometryMode::kFailed);  // no pose, not starting
   out.valid = true;
   out.mode = core::FusionMode::kHybrid;
-  EXPECT_EQ(mode_of(out), OdometryMode::kHybrid);
+  EXPECT_EQ(mode_of(out, OdometryMode::kLidar), OdometryMode::kHybrid);
   out.status = core::kLioFewPoints;  // no point update...
   out.velocity_updates = 1;          // ...but the radar's velocity: still the radar's mode
-  EXPECT_EQ(mode_of(out), OdometryMode::kHybrid);
+  EXPECT_EQ(mode_of(out, OdometryMode::kLidar), OdometryMode::kHybrid);
   out.velocity_updates = 0;
-  EXPECT_EQ(mode_of(out), OdometryMode::kImuOnly);
+  EXPECT_EQ(mode_of(out, OdometryMode::kLidar), OdometryMode::kImuOnly);
   out.status = core::kLioUpdateRejected;
-  EXPECT_EQ(mode_of(out), OdometryMode::kImuOnly);
+  EXPECT_EQ(mode_of(out, OdometryMode::kLidar), OdometryMode::kImuOnly);
+  // A scan older than the filter's time is dropped: no pose, but the mode holds.
+  out.valid = false;
+  out.status = core::kLioTimeJump;
+  EXPECT_EQ(mode_of(out, OdometryMode::kRadar), OdometryMode::kRadar);
 }
 
 }  // namespace

@@ -366,6 +366,16 @@ TEST(CanDriverThread, BadConfigurationIsRefused) {
   EXPECT_THROW(CanDriverThread(twice, nullptr, radar, imu), std::invalid_argument);
   CanDriverConfig none;
   EXPECT_THROW(CanDriverThread(none, nullptr, radar, imu), std::invalid_argument);
+  // The radar's watermark follows one radar's open cycle: a second radar is refused.
+  CanDriverConfig two_radars = one_bus();
+  two_radars.buses.push_back(two_radars.buses.front());
+  two_radars.buses.back().bus = 1;
+  try {
+    CanDriverThread(two_radars, nullptr, radar, imu);
+    ADD_FAILURE() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "can: a radar on bus 0 and another on bus 1");
+  }
 }
 
 }  // namespace

@@ -95,5 +95,23 @@ TEST(EchoYaml, OdometryListsEachCovarianceUnderItsKey) {
   EXPECT_EQ(items, 72u);
 }
 
+TEST(EchoYaml, StatusCountersQuotedAsPyYamlQuotesThem) {
+  lrodom_msgs_msg_dds__Status_ m{};
+  char odom[] = "odom";
+  char mode[] = "lidar";
+  char name[] = "lidar: scans behind the stream's time";  // ": " and a quote
+  m.header_.frame_id_ = odom;
+  m.mode_name_ = mode;
+  lrodom_msgs_msg_dds__Counter_ counter{name, 3};
+  m.counters_ = {1, 1, &counter, false};
+  std::ostringstream out;
+  print(out, m);
+  EXPECT_NE(out.str().find("counters:\n- name: 'lidar: scans behind the stream''s time'\n"
+                           "  count: 3\n"),
+            std::string::npos)
+      << out.str();
+  EXPECT_NE(out.str().find("latencies: []\n"), std::string::npos) << out.str();
+}
+
 }  // namespace
 }  // namespace lrodom::echo
