@@ -37,6 +37,11 @@ sensors:
     base_id: 0x400              # the target list's header id; targets follow at base_id + 1..
     cycle_rate_hz: 20           # a cycle older than three periods makes the radar silent
     latency_ms: 0               # measurement to its list on the bus (the simulated radar: 5)
+    scan_lead_ms: 30            # a LiDAR scan uses the cycles measured this long before its end
+                                # or earlier, so it does not wait for a list still on the bus
+                                # (later ones go to the next scan); 0: it waits for every cycle
+                                # up to its end. 30 covers the simulated radar (5 ms latency,
+                                # 34 ms lists) less the scan's wait for the IMU (two periods)
     extrinsic:                  # required: the radar's mount (this one: the simulator's)
       translation: [0.9, 0, 0.1]
       rotation_wxyz: [0.991444861, 0, 0.130526192, 0]

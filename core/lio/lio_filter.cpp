@@ -201,6 +201,8 @@ void LioFilter::propagate_to(TimeNs t, const Eigen::Vector3d& gyro,
   const double dt = 1e-9 * static_cast<double>(t - time_ns_);
   propagate_imu(x_, p_, gyro, accel, dt, config_.imu_noise);
   time_ns_ = t;
+  step_gyro_ = gyro;
+  step_accel_ = accel;
   check_finite();
   // After a restart there is no pose to record or to hand out.
   if (initialized_) record_pose();
@@ -209,7 +211,8 @@ void LioFilter::propagate_to(TimeNs t, const Eigen::Vector3d& gyro,
 void LioFilter::record_pose() noexcept {
   const std::size_t cap = config_.pose_history;
   const std::size_t slot = (history_start_ + history_size_) % cap;
-  history_[slot] = TimedPose{time_ns_, Eigen::Quaterniond(x_.rotation), x_.position};
+  history_[slot] = TimedPose{time_ns_, Eigen::Quaterniond(x_.rotation), x_.position, step_gyro_,
+                             step_accel_};
   if (history_size_ < cap) {
     ++history_size_;
   } else {
@@ -238,10 +241,41 @@ void LioFilter::pose_at(TimeNs t, Eigen::Quaterniond& rotation,
   position = (1.0 - u) * a.position + u * b.position;
 }
 
-std::optional<VelocityPrior> LioFilter::radar_velocity_prior() const noexcept {
-  if (!initialized_) return std::nullopt;
-  const RadarVelocityPrediction predicted =
-      predict_radar_velocity(x_, gyro_of(last_imu_), radar_rotation_, radar_lever_arm_);
+bool LioFilter::motion_since(TimeNs t, ImuMotionSince& motion,
+                             Eigen::Vector3d& gyro_at_t) const noexcept {
+  const std::size_t cap = config_.pose_history;
+  if (history_size_ == 0 || t < history_[history_start_].time_ns) return false;
+  motion = ImuMotionSince{};
+  gyro_at_t = gyro_of(last_imu_);
+  bool first_step = true;
+  for (std::size_t k = history_index_at(t) + 1; k < history_size_; ++k) {
+    const TimedPose& pose = history_[(history_start_ + k) % cap];
+    const TimeNs from = std::max(t, history_[(history_start_ + k - 1) % cap].time_ns);
+    if (pose.time_ns <= from) continue;  // an update's pose: no time passed
+    if (first_step) gyro_at_t = pose.step_gyro;  // the step t falls in
+    first_step = false;
+    // propagate_imu's mid-point step, from the identity.
+    const double dt = 1e-9 * static_cast<double>(pose.time_ns - from);
+    const Eigen::Vector3d w = pose.step_gyro - x_.gyro_bias;
+    const Eigen::Matrix3d r_mid = motion.rotation * so3_exp(0.5 * dt * w);
+    motion.velocity += r_mid * (pose.step_accel - x_.accel_bias) * dt;
+    motion.rotation = motion.rotation * so3_exp(w * dt);
+    motion.dt += dt;
+  }
+  return true;
+}
+
+bool LioFilter::predict_radar_velocity_at(TimeNs t, RadarVelocityPrediction& out) const noexcept {
+  ImuMotionSince motion;
+  Eigen::Vector3d gyro = have_imu_ ? gyro_of(last_imu_) : Eigen::Vector3d::Zero();
+  if (t < time_ns_ && !motion_since(t, motion, gyro)) return false;
+  out = predict_radar_velocity(x_, gyro, radar_rotation_, radar_lever_arm_, motion);
+  return true;
+}
+
+std::optional<VelocityPrior> LioFilter::radar_velocity_prior(TimeNs t) const noexcept {
+  RadarVelocityPrediction predicted;
+  if (!initialized_ || !predict_radar_velocity_at(t, predicted)) return std::nullopt;
   return VelocityPrior{predicted.velocity,
                        predicted.jacobian * p_ * predicted.jacobian.transpose()};
 }
@@ -260,8 +294,8 @@ std::size_t LioFilter::state_support(const Eigen::Vector3d& v,
 void LioFilter::add_radar_velocity(TimeNs t, const EgoVelocity& ego,
                                    std::span<const RadarPoint> targets) noexcept {
   if (!ego.valid() || !ego.velocity.allFinite()) return;
-  const Eigen::Vector3d w = have_imu_ ? gyro_of(last_imu_) : Eigen::Vector3d::Zero();
   if (!initialized_) {
+    const Eigen::Vector3d w = have_imu_ ? gyro_of(last_imu_) : Eigen::Vector3d::Zero();
     // For the moving start: the body's velocity (body frame) at t.
     if (init_velocity_size_ == kInitVelocities) {
       std::copy(init_velocity_.get() + 1, init_velocity_.get() + kInitVelocities,
@@ -273,12 +307,12 @@ void LioFilter::add_radar_velocity(TimeNs t, const EgoVelocity& ego,
     return;
   }
   if (!config_.use_radar_velocity) return;
-  // Measured at t; applied there when the filter has not passed it (the pipeline orders the
-  // inputs), else now: the velocity changes little over the few milliseconds of a late cycle.
+  // Measured at t: applied there when the filter has not passed it, else (a cycle that came
+  // after the scan that moved the filter on) as a measurement of the state at t through the
+  // IMU's motion since.
   if (t > time_ns_) propagate_to(t, gyro_of(last_imu_), accel_of(last_imu_));
-
-  const RadarVelocityPrediction predicted =
-      predict_radar_velocity(x_, w, radar_rotation_, radar_lever_arm_);
+  RadarVelocityPrediction predicted;
+  if (!predict_radar_velocity_at(t, predicted)) return;  // older than the pose history
   const Eigen::Vector3d residual = predicted.velocity - ego.velocity;
   const Eigen::Matrix<double, 3, kErrorDim>& h = predicted.jacobian;
   const double floor = config_.radar_velocity_floor_mps * config_.radar_velocity_floor_mps;

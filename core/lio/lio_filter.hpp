@@ -36,6 +36,7 @@
 #include "core/lio/lio_state.hpp"
 #include "core/lio/localizability.hpp"
 #include "core/lio/plane_fit.hpp"
+#include "core/lio/radar_velocity_model.hpp"
 #include "core/lio/voxel_downsample.hpp"
 #include "core/lio/voxel_map.hpp"
 #include "core/radar/ego_velocity.hpp"
@@ -57,9 +58,10 @@ class LioFilter {
   // One scan from the selector. The result stays valid until the next call.
   const LioOutput& process_scan(const FusionInput& input) noexcept;
 
-  // The radar velocity the state predicts now, with its covariance: the ego-velocity
-  // estimator's prior. None before initialisation.
-  std::optional<VelocityPrior> radar_velocity_prior() const noexcept;
+  // The radar velocity the state predicts at time t (now where t is not behind the state), with
+  // its covariance: the ego-velocity estimator's prior. None before initialisation, or for a
+  // t behind the pose history.
+  std::optional<VelocityPrior> radar_velocity_prior(TimeNs t) const noexcept;
 
   bool initialized() const noexcept { return initialized_; }
   // The time the state refers to: the IMU has been integrated up to it.
@@ -75,6 +77,11 @@ class LioFilter {
     TimeNs time_ns;
     Eigen::Quaterniond rotation;
     Eigen::Vector3d position;
+    // The raw rate and specific force the propagation step ending here held (an update's pose:
+    // the step before it), so that the IMU's motion since a past instant can be integrated
+    // again exactly as the filter integrated it.
+    Eigen::Vector3d step_gyro;
+    Eigen::Vector3d step_accel;
   };
   void try_initialize() noexcept;
   void start(const NavState& x, bool moving) noexcept;
@@ -86,6 +93,11 @@ class LioFilter {
                             std::span<const RadarPoint> targets) const noexcept;
   // The last history pose at or before t (the first when t precedes them all).
   std::size_t history_index_at(TimeNs t) const noexcept;
+  // The IMU's motion from t to the state's time, integrated from the history's steps with the
+  // state's biases, and the raw rate at t; false for a t behind the history.
+  bool motion_since(TimeNs t, ImuMotionSince& motion, Eigen::Vector3d& gyro_at_t) const noexcept;
+  // The radar velocity the state predicts at t, behind it or not; false as motion_since.
+  bool predict_radar_velocity_at(TimeNs t, RadarVelocityPrediction& out) const noexcept;
   // The pose at t from the history (interpolated; held past its ends).
   void pose_at(TimeNs t, Eigen::Quaterniond& rotation, Eigen::Vector3d& position) const noexcept;
   void deskew(const FusionInput& input) noexcept;
@@ -114,6 +126,8 @@ class LioFilter {
   bool initialized_ = false;
   bool have_imu_ = false;
   ImuSample last_imu_{};
+  Eigen::Vector3d step_gyro_ = Eigen::Vector3d::Zero();  // the last propagation step's
+  Eigen::Vector3d step_accel_ = Eigen::Vector3d::Zero();
   std::uint32_t pending_status_ = 0;  // status bits since the last scan
   std::uint32_t velocity_updates_ = 0;
   bool imu_since_scan_ = false;

@@ -5,7 +5,6 @@ namespace lrodom::core {
 namespace {
 
 constexpr std::size_t kRadar = static_cast<std::size_t>(InputStream::kRadar);
-constexpr std::size_t kLidar = static_cast<std::size_t>(InputStream::kLidar);
 
 // A time shifted by `by`, kept at the ends of the range (an unstarted or finished stream).
 TimeNs shifted(TimeNs t, TimeNs by) noexcept {
@@ -17,13 +16,12 @@ TimeNs shifted(TimeNs t, TimeNs by) noexcept {
 
 std::optional<InputStream> InputMerger::next(
     const std::array<StreamView, kInputStreams>& streams) noexcept {
-  // The streams on one time line: scans' and radar cycles' keys and their streams' watermarks
-  // moved by the wait.
+  // The streams on one time line: radar cycles' keys and their stream's watermark moved by the
+  // lead.
   std::array<StreamView, kInputStreams> placed = streams;
-  for (const std::size_t moved : {kRadar, kLidar}) {
-    if (placed[moved].head) placed[moved].head = shifted(*placed[moved].head, scan_wait_ns_);
-    placed[moved].watermark = shifted(placed[moved].watermark, scan_wait_ns_);
-  }
+  StreamView& radar = placed[kRadar];
+  if (radar.head) radar.head = shifted(*radar.head, radar_lead_ns_);
+  radar.watermark = shifted(radar.watermark, radar_lead_ns_);
 
   std::optional<std::size_t> first;
   for (std::size_t i = 0; i < kInputStreams; ++i) {

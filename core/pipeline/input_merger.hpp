@@ -11,15 +11,17 @@
 // stored here: the items stay in the caller's rings (the daemon) or queues (single-threaded
 // replays) until released.
 //
-// Keys: an IMU sample's time, a radar cycle's measurement time, a LiDAR scan's end. A scan is
-// placed scan_wait_ns after its end, so that the first IMU sample past its end comes before it
-// (the pipeline integrates the IMU up to the scan's end from the samples on both sides of it;
-// with the last one before the end alone it would hold that sample to the end). Two IMU
-// periods are enough: the sample past the end is less than one period after it. Radar cycles
-// are placed scan_wait_ns after their time too: they keep their order with the scans (a scan
-// uses the cycles up to its end, and waits for those only, not for one measured just after it,
-// which would cost a radar list's time on the bus in latency), and the pipeline puts them back
-// among the IMU samples by time (it feeds the filter well behind the IMU).
+// Keys: an IMU sample's time, a radar cycle's measurement time, a LiDAR scan's end. A scan
+// goes once the IMU has delivered every sample up to its end, and before the sample past it:
+// the filter holds the last sample up to the end, as it would anyway, for it takes a sample
+// only once it has reached the sample's time. Waiting for the sample past the end would add up
+// to an IMU period to every scan's latency. Radar cycles are placed radar_lead_ns after their
+// time: a scan uses the cycles measured radar_lead_ns or more before its end, and waits for
+// those only. A cycle measured later comes after the scan: a radar's list is on the bus for
+// tens of milliseconds after its measurement, and waiting for it would add that to every
+// scan's latency. The pipeline puts the cycles back among the IMU samples by time (it feeds
+// the filter well behind the IMU) and gives the filter a cycle that came after its scan as a
+// measurement of the past (lio_filter.hpp).
 
 #include <array>
 #include <cstddef>
@@ -49,7 +51,7 @@ struct MergerStats {
 
 class InputMerger {
  public:
-  explicit InputMerger(TimeNs scan_wait_ns = 0) noexcept : scan_wait_ns_(scan_wait_ns) {}
+  explicit InputMerger(TimeNs radar_lead_ns = 0) noexcept : radar_lead_ns_(radar_lead_ns) {}
 
   // The stream whose head goes next, or nullopt while the watermarks still hold it back (or
   // nothing is left: all_finished()). The caller then pops that head and hands it on.
@@ -61,7 +63,7 @@ class InputMerger {
   const MergerStats& stats() const noexcept { return stats_; }
 
  private:
-  TimeNs scan_wait_ns_;
+  TimeNs radar_lead_ns_;
   TimeNs last_key_ = std::numeric_limits<TimeNs>::min();
   MergerStats stats_;
 };

@@ -115,7 +115,8 @@ void OdometryPipeline::feed_until(TimeNs t) noexcept {
     } else {
       const auto start = std::chrono::steady_clock::now();
       const std::optional<VelocityPrior> prior =
-          use_radar_prior_ ? filter_.radar_velocity_prior() : std::nullopt;
+          use_radar_prior_ ? filter_.radar_velocity_prior(next_radar->scan.time_ns)
+                           : std::nullopt;
       next_radar->ego =
           estimator_.estimate(next_radar->scan, next_radar->split, prior ? &*prior : nullptr);
       radar_ns_since_scan_ += nanoseconds_since(start);
@@ -126,6 +127,16 @@ void OdometryPipeline::feed_until(TimeNs t) noexcept {
       next_radar->fed = true;
     }
   }
+}
+
+bool OdometryPipeline::imu_reached(TimeNs t) const noexcept {
+  if (imu_size_ == 0) return false;
+  const TimeNs newest = imu_[imu_size_ - 1].time_ns;
+  if (newest >= t || imu_size_ == 1) return newest >= t;
+  // The sample past t is not due yet: t is less than one and a half spacings (jitter's margin)
+  // past the newest.
+  const TimeNs spacing = newest - imu_[imu_size_ - 2].time_ns;
+  return 2 * (t - newest) < 3 * spacing;
 }
 
 const OdometryPipeline::RadarCycle* OdometryPipeline::radar_at(TimeNs t) const noexcept {
@@ -153,7 +164,7 @@ void OdometryPipeline::input_without_selector(const LidarScan& scan, bool with_l
 
 const LioOutput& OdometryPipeline::add_lidar(const LidarScan& scan) noexcept {
   ++stats_.scans;
-  if (imu_size_ == 0 || imu_[imu_size_ - 1].time_ns < scan.end_ns) ++stats_.scans_ahead_of_imu;
+  if (!imu_reached(scan.end_ns)) ++stats_.scans_ahead_of_imu;
   feed_until(scan.end_ns);
   last_times_.radar_ns = radar_ns_since_scan_;
   radar_ns_since_scan_ = 0;

@@ -15,7 +15,9 @@
 //   kRadar:  radar and IMU only: the radar's velocity, and its static points against a map
 //            that, without the LiDAR, stays empty; so in effect Doppler-inertial odometry.
 // The radar's watermark is the caller's too: a scan is handed over once the radar cycles
-// measured before its end have arrived (their lists take tens of milliseconds on the bus).
+// measured the merger's radar lead before its end have arrived (their lists take tens of
+// milliseconds on the bus); cycles measured after that come after the scan, and their
+// velocities reach the filter as measurements of the past.
 
 #include <Eigen/Geometry>
 #include <array>
@@ -87,8 +89,9 @@ struct PipelineStats {
   // kFusion: no recent radar cycle, the LiDAR alone; kRadar: nothing to measure, IMU alone.
   std::uint64_t scans_without_radar = 0;
   std::uint64_t radar_overwritten = 0;  // cycles pushed out of the ring before being fed
-  // Scans given before the IMU reached their end: the filter bridged the rest of the scan by
-  // holding the last sample (a dead or late IMU).
+  // Scans given before the IMU reached their end (their end more than one and a half sample
+  // spacings past the newest sample): the filter bridged the rest of the scan by holding the
+  // last sample (a dead or late IMU).
   std::uint64_t scans_ahead_of_imu = 0;
   // Samples that then came but were no newer than the filter's time: their interval had been
   // bridged already, so only their rates and forces, as the latest, were used.
@@ -134,6 +137,9 @@ class OdometryPipeline {
   void select_input(const LidarScan& scan) noexcept;
   // Feeds the filter, in time order, the IMU samples and radar velocities up to t.
   void feed_until(TimeNs t) noexcept;
+  // Whether the IMU has delivered every sample up to t: the input merger hands a scan over with
+  // the samples up to its end, before the one past it.
+  bool imu_reached(TimeNs t) const noexcept;
   // The newest radar cycle measured at or before t, or null.
   const RadarCycle* radar_at(TimeNs t) const noexcept;
   // This scan's input without the selector: every LiDAR point (kLidar), or none (kRadar, no

@@ -8,8 +8,6 @@
 
 namespace lrodom::daemon {
 
-core::TimeNs scan_wait_for(double imu_rate_hz) { return std::llround(2e9 / imu_rate_hz); }
-
 DriverSettings driver_settings_of(const SensorsConfig& sensors) {
   DriverSettings out;
   out.lidar.model = sensors.lidar.model;
@@ -29,7 +27,7 @@ DriverSettings driver_settings_of(const SensorsConfig& sensors) {
   out.imu.ids = sensors.imu.ids;
   out.imu.latency_ns = sensors.imu.latency_ns;
   out.imu.sensor_sends_sample_time = sensors.imu.sends_sample_time;
-  out.scan_wait_ns = scan_wait_for(sensors.imu.rate_hz);
+  out.radar_lead_ns = sensors.radar.scan_lead_ns;
   return out;
 }
 

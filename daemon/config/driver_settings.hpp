@@ -29,16 +29,13 @@ struct DriverSettings {
   std::uint8_t imu_bus = 0;
   drivers::smartmicro::RadarCycleConfig radar;
   drivers::xsens::ImuSampleAssemblerConfig imu;
-  // The input merger's wait after a scan's end for the IMU sample past it: two IMU periods
-  // (core/pipeline/input_merger.hpp).
-  core::TimeNs scan_wait_ns = 10'000'000;
+  // The merger's radar lead: a scan uses the radar cycles measured this long before its end or
+  // earlier (sensors.radar.scan_lead_ms).
+  core::TimeNs radar_lead_ns = 30'000'000;
   // The CAN log or bus read up to T holds every radar cycle measured and IMU sample taken by
   // T minus this: a radar list is on the bus for tens of milliseconds after its measurement.
   core::TimeNs can_lookahead_ns = 60'000'000;
 };
-
-// The merger's wait after a scan's end for the IMU sample past it: two periods of the IMU.
-core::TimeNs scan_wait_for(double imu_rate_hz);
 
 DriverSettings driver_settings_of(const SensorsConfig& sensors);
 

@@ -22,6 +22,14 @@ LrodomdConfig read_document(YAML::Node root, const std::string& name) {
   c.sensors = read_sensors(sensors);
   YamlMap odometry = top.map("odometry");
   c.odometry = read_odometry(odometry);
+  // A lead at or past the radar's age limit leaves every scan without a radar cycle.
+  if (c.sensors.radar.scan_lead_ns >= c.odometry.max_radar_age_ns) {
+    sensors.fail("sensors.radar.scan_lead_ms",
+                 std::to_string(c.sensors.radar.scan_lead_ns / 1'000'000) +
+                     " ms is not allowed (below odometry.max_radar_age_s, " +
+                     std::to_string(c.odometry.max_radar_age_ns / 1'000'000) +
+                     " ms: a scan would never find a radar cycle recent enough)");
+  }
   YamlMap runtime = top.map("runtime");
   c.runtime = read_runtime(runtime);
   YamlMap logging = top.map("logging");

@@ -24,9 +24,9 @@ std::uint16_t udp_port(YamlMap& m, std::string_view key, std::uint16_t fallback)
   return static_cast<std::uint16_t>(m.integer(key, fallback, 1, 65535));
 }
 
-core::TimeNs milliseconds(YamlMap& m, std::string_view key) {
-  return static_cast<core::TimeNs>(
-      std::llround(1e6 * m.number(key, 0.0, between(0.0, 1000.0, "ms"))));
+core::TimeNs milliseconds(YamlMap& m, std::string_view key, core::TimeNs fallback_ns = 0) {
+  return static_cast<core::TimeNs>(std::llround(
+      1e6 * m.number(key, 1e-6 * static_cast<double>(fallback_ns), between(0.0, 1000.0, "ms"))));
 }
 
 // A network interface name as the kernel takes it: 1..15 characters (IFNAMSIZ), printable, no
@@ -89,6 +89,7 @@ RadarSensorConfig read_radar(YamlMap m) {
   c.base_id = static_cast<std::uint32_t>(m.integer("base_id", c.base_id, 0, 0x7FF - 128, true));
   c.cycle_rate_hz = m.number("cycle_rate_hz", c.cycle_rate_hz, between(1.0, 100.0, "Hz"));
   c.latency_ns = milliseconds(m, "latency_ms");
+  c.scan_lead_ns = milliseconds(m, "scan_lead_ms", c.scan_lead_ns);
   c.body_from_radar = read_extrinsic(m, "extrinsic");
   m.finish();
   return c;

@@ -57,6 +57,9 @@ struct RadarSensorConfig {
   std::uint32_t base_id = 0x400;  // the target list's header id (layout v5)
   double cycle_rate_hz = 20.0;    // a cycle older than three periods makes the radar silent
   core::TimeNs latency_ns = 0;    // measurement to its list being queued on the bus
+  // A LiDAR scan uses the cycles measured this long before its end or earlier, so that it does
+  // not wait for a list still on the bus (the input merger's radar_lead_ns).
+  core::TimeNs scan_lead_ns = 30'000'000;
   Eigen::Isometry3d body_from_radar = Eigen::Isometry3d::Identity();
 };
 

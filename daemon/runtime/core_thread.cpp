@@ -26,7 +26,7 @@ CoreThread::CoreThread(const CoreThreadConfig& config, CoreInputs inputs, PoseRi
       poses_(poses),
       pipeline_(std::make_unique<core::OdometryPipeline>(config.pipeline, config.body_from_lidar,
                                                          config.body_from_radar)),
-      merger_(config.scan_wait_ns) {}
+      merger_(config.radar_lead_ns) {}
 
 CoreThread::~CoreThread() { stop(); }
 

@@ -41,7 +41,7 @@ struct CoreThreadConfig {
   core::PipelineConfig pipeline;
   Eigen::Isometry3d body_from_lidar = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d body_from_radar = Eigen::Isometry3d::Identity();
-  core::TimeNs scan_wait_ns = 10'000'000;  // the merger's (driver_settings.hpp)
+  core::TimeNs radar_lead_ns = 30'000'000;  // the merger's (driver_settings.hpp)
   core::TimeNs scan_budget_ns = 50'000'000;
   bool wait_when_full = false;  // replay: wait for room in the pose ring instead of dropping
   // Tests: this thread's allocation count (counting_operator_new.hpp), read around every call

@@ -58,7 +58,7 @@ Runtime::Runtime(const LrodomdConfig& config, const RuntimeInputs& inputs,
   core.pipeline = config.odometry;
   core.body_from_lidar = config.sensors.lidar.body_from_lidar;
   core.body_from_radar = config.sensors.radar.body_from_radar;
-  core.scan_wait_ns = drivers_.scan_wait_ns;
+  core.radar_lead_ns = drivers_.radar_lead_ns;
   core.scan_budget_ns = config.runtime.scan_budget_ns;
   core.wait_when_full = full_speed;
   core.allocation_counter = hooks.core_allocation_counter;

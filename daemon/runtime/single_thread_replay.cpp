@@ -23,7 +23,7 @@ SingleThreadReplay::SingleThreadReplay(const std::string& pcap_path, const std::
     : lidar_ring_(kLidarRing, [&](std::size_t) { return scan_slot_for(drivers); }),
       radar_ring_(kRadarRing),
       imu_ring_(kImuRing),
-      merger_(drivers.scan_wait_ns) {
+      merger_(drivers.radar_lead_ns) {
   drivers::io::LidarDriverConfig lidar;
   lidar.assembler = drivers.lidar;
   std::string error;

@@ -165,6 +165,50 @@ EgoVelocity forward_at(double speed) {
   return ego;
 }
 
+TEST(LioFilter, ARadarVelocityOfThePastIsMatchedToTheStateThen) {
+  // Still start, then 2 s at 1 m/s^2 straight ahead: 2 m/s now. A cycle measured 50 ms ago
+  // (one that came after the scan that moved the filter on) saw 1.95 m/s, the truth then: it
+  // agrees with the state, and leaves its velocity where it is. Taken as a measurement of now
+  // it would pull it 5 cm/s back.
+  Rig rig;
+  rig.imu_until(1'100'000'000);
+  ASSERT_TRUE(rig.filter.initialized());
+  const TimeNs start = rig.t - kStep;  // the last still sample
+  for (; rig.t <= start + 2'000'000'000; rig.t += kStep) {
+    ImuSample s = still_sample(rig.t);
+    s.accel_mps2 = {1.0, 0.0, 9.81};
+    rig.filter.add_imu(s);
+  }
+  const TimeNs now = rig.t - kStep;
+  ASSERT_EQ(rig.filter.time_ns(), now);
+  const double speed = rig.filter.state().velocity.x();
+  ASSERT_NEAR(speed, 2.0, 0.01);
+  const double elapsed = 1e-9 * static_cast<double>(now - start);
+  const TimeNs measured = now - 50'000'000;
+  const double then = speed - 0.05;  // the IMU's own 1 m/s^2 over 50 ms
+  const std::optional<VelocityPrior> prior = rig.filter.radar_velocity_prior(measured);
+  ASSERT_TRUE(prior);
+  EXPECT_NEAR(prior->velocity.x(), then, 1e-9);
+  rig.filter.add_radar_velocity(measured, forward_at(then), {});
+  EXPECT_NEAR(rig.filter.state().velocity.x(), speed, 1e-4);
+  EXPECT_NEAR(rig.filter.state().velocity.x(), elapsed, 0.01);
+  EXPECT_EQ(rig.filter.time_ns(), now) << "a measurement of the past moves no time on";
+  room_scan(rig.input, Eigen::Vector3f::Zero(), false, now - 100'000'000, now);
+  EXPECT_EQ(rig.filter.process_scan(rig.input).velocity_updates, 1u);
+}
+
+TEST(LioFilter, ARadarVelocityOlderThanThePoseHistoryIsNotUsed) {
+  LioConfig config;
+  config.pose_history = 64;  // 0.32 s at 200 Hz
+  Rig rig(config);
+  rig.imu_until(2'000'000'000);
+  ASSERT_TRUE(rig.filter.initialized());
+  const ErrorCovariance before = rig.filter.covariance();
+  EXPECT_FALSE(rig.filter.radar_velocity_prior(rig.t - 1'000'000'000));
+  rig.filter.add_radar_velocity(rig.t - 1'000'000'000, forward_at(0.0), {});
+  EXPECT_EQ(rig.filter.covariance(), before);
+}
+
 TEST(LioFilter, RejectedRadarVelocitiesHaveAWayBackWhenNoTargetSupportsTheState) {
   // Still start (velocity sigma 0.01 m/s), then every radar cycle says 5 m/s forward and no
   // target agrees with standing still: after radar_velocity_recovery_s the state gives way.

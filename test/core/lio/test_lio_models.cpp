@@ -148,6 +148,64 @@ TEST(RadarVelocityModel, JacobianMatchesNumericalDifferentiation) {
   }
 }
 
+TEST(RadarVelocityModel, AMeasurementOfThePastHasTheJacobianOfNumericalDifferentiation) {
+  const NavState x = some_state();
+  const Eigen::Vector3d gyro{0.1, 0.3, -0.6};
+  const Eigen::Matrix3d r_br = so3_exp(Eigen::Vector3d{0.0, -0.035, 0.1});
+  const Eigen::Vector3d l_br{0.9, 0.1, 0.2};
+  ImuMotionSince since;
+  since.rotation = so3_exp(Eigen::Vector3d{0.01, -0.004, 0.03});
+  since.velocity = {0.05, -0.02, 0.39};
+  since.dt = 0.04;
+  const RadarVelocityPrediction p = predict_radar_velocity(x, gyro, r_br, l_br, since);
+  const double eps = 1e-6;
+  for (int i = 0; i < kErrorDim; ++i) {
+    ErrorVector d = ErrorVector::Zero();
+    d(i) = eps;
+    const Eigen::Vector3d plus =
+        predict_radar_velocity(boxplus(x, d), gyro, r_br, l_br, since).velocity;
+    d(i) = -eps;
+    const Eigen::Vector3d minus =
+        predict_radar_velocity(boxplus(x, d), gyro, r_br, l_br, since).velocity;
+    EXPECT_LT(((plus - minus) / (2.0 * eps) - p.jacobian.col(i)).norm(), 1e-8) << "column " << i;
+  }
+}
+
+TEST(RadarVelocityModel, AMeasurementOfThePastIsTheBodyVelocityThen) {
+  // Hand-worked motions over the 40 ms from a cycle's time t to the state's, level, gravity
+  // -9.81 along z, the radar at the body's origin and axes.
+  const double dt = 0.04;
+  const Eigen::Vector3d up_force{0.0, 0.0, 9.81};  // the specific force of holding still
+  NavState x;
+  // 1. Accelerating at 2 m/s^2 straight ahead: 10 m/s now, 9.92 m/s at t.
+  x.velocity = {10.0, 0.0, 0.0};
+  ImuMotionSince ahead;
+  ahead.velocity = (Eigen::Vector3d{2.0, 0.0, 0.0} + up_force) * dt;
+  ahead.dt = dt;
+  const Eigen::Vector3d then =
+      predict_radar_velocity(x, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity(),
+                             Eigen::Vector3d::Zero(), ahead)
+          .velocity;
+  EXPECT_LT((then - Eigen::Vector3d{9.92, 0.0, 0.0}).norm(), 1e-12);
+  // 2. Sliding at 10 m/s along the world's x while yawing at 0.5 rad/s: the body's velocity
+  // turns by -0.02 rad against the body over the interval, so at t it is that of 0.02 rad less
+  // yaw.
+  const double yaw = 0.7, rate = 0.5;
+  x.rotation = so3_exp(Eigen::Vector3d{0.0, 0.0, yaw});
+  ImuMotionSince turning;
+  turning.rotation = so3_exp(Eigen::Vector3d{0.0, 0.0, rate * dt});
+  turning.velocity = up_force * dt;  // the yaw turns the vertical force into itself
+  turning.dt = dt;
+  const Eigen::Vector3d turned =
+      predict_radar_velocity(x, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity(),
+                             Eigen::Vector3d::Zero(), turning)
+          .velocity;
+  const Eigen::Vector3d truth =
+      so3_exp(Eigen::Vector3d{0.0, 0.0, yaw - rate * dt}).transpose() * x.velocity;
+  EXPECT_LT((turned - truth).norm(), 1e-12);
+  EXPECT_GT((turned - x.rotation.transpose() * x.velocity).norm(), 0.19);  // 10 m/s x 0.02 rad
+}
+
 TEST(PlaneFit, FitsAPlaneAndRejectsOutliersAndLines) {
   // The plane x + 2y + 2z = 9: in the fit's form n . x + d = 0 with d = 1 / |m| > 0, the unit
   // normal -(1, 2, 2) / 3 and offset 3 (the normal points from the plane towards the origin).

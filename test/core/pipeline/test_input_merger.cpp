@@ -1,8 +1,6 @@
 // The input merger against orders worked out by hand, and against the sorted order of the
 // inputs (the truth the watermark promises) under random and real thread schedules.
 
-#include "core/pipeline/input_merger.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,6 +13,7 @@
 
 #include "core/common/spsc_ring.hpp"
 #include "core/common/stream_watermark.hpp"
+#include "core/pipeline/input_merger.hpp"
 
 namespace lrodom::core {
 namespace {
@@ -55,9 +54,8 @@ TEST(InputMerger, ReleasesInTimeOrderWithTheImuFirstOnEqualTimes) {
   q.items[1] = {3, 53};                      // radar measurement times
   q.items[2] = {50};                         // a scan ending at 50
   InputMerger merger;
-  const std::vector<Item> expected{{kImu, 0},   {kRadar, 3}, {kImu, 10}, {kImu, 20},
-                                   {kImu, 30},  {kImu, 40},  {kImu, 50}, {kLidar, 50},
-                                   {kRadar, 53}, {kImu, 60}};
+  const std::vector<Item> expected{{kImu, 0},  {kRadar, 3}, {kImu, 10},   {kImu, 20},   {kImu, 30},
+                                   {kImu, 40}, {kImu, 50},  {kLidar, 50}, {kRadar, 53}, {kImu, 60}};
   EXPECT_EQ(q.drain(merger), expected);
   EXPECT_TRUE(InputMerger::all_finished(q.views()));
   EXPECT_EQ(merger.stats().released, 10u);
@@ -88,57 +86,58 @@ TEST(InputMerger, AStreamWithAHeadNeverHoldsTheOthersBack) {
   EXPECT_EQ(q.drain(merger), (std::vector<Item>{{kImu, 40}, {kImu, 60}}));
 }
 
-TEST(InputMerger, AScanWaitsForTheImuSamplePastItsEnd) {
+TEST(InputMerger, AScanGoesWithTheImuUpToItsEndAndBeforeTheSamplePastIt) {
   Queues q;
-  q.items[0] = {95, 100, 105, 110, 115};
-  q.items[2] = {100};
-  InputMerger merger(10);  // two periods of a 200 Hz IMU
-  EXPECT_EQ(q.drain(merger), (std::vector<Item>{{kImu, 95},
-                                                {kImu, 100},
-                                                {kImu, 105},
-                                                {kImu, 110},
-                                                {kLidar, 100},
-                                                {kImu, 115}}));
-  // The scan's stream is on the same shifted line: an IMU sample at 108 waits for a LiDAR
-  // stream whose watermark says only "nothing ending at or before 97".
-  Queues held;
-  held.items[0] = {108};
-  held.watermarks = {kStreamFinished, kStreamFinished, 97};
-  InputMerger waiting(10);
-  EXPECT_TRUE(held.drain(waiting).empty());
-  held.watermarks[2] = 98;
-  EXPECT_EQ(held.drain(waiting), (std::vector<Item>{{kImu, 108}}));
+  q.items[0] = {95, 100};
+  q.items[2] = {102};
+  q.watermarks = {100, kStreamFinished, kStreamFinished};
+  InputMerger merger;
+  EXPECT_EQ(q.drain(merger), (std::vector<Item>{{kImu, 95}, {kImu, 100}}))
+      << "the IMU may still deliver a sample at 101..102";
+  q.items[0] = {105};
+  q.watermarks[0] = 105;
+  EXPECT_EQ(q.drain(merger), (std::vector<Item>{{kLidar, 102}, {kImu, 105}}));
 }
 
-TEST(InputMerger, AScanWaitsForTheRadarCyclesUpToItsEndOnly) {
-  // Radar cycles are on the scans' shifted line: a cycle measured at 103, just after a scan
-  // ending at 100, comes after the scan, and the scan does not wait for it to arrive.
+TEST(InputMerger, WithALeadAScanWaitsOnlyForTheRadarCyclesMeasuredThatLongBeforeItsEnd) {
+  // A 30 ms lead: the scan ending at 100 uses the cycles measured up to 70. The radar, complete
+  // up to 70 only (a cycle measured at 97 is still on the bus), does not hold it back.
   Queues q;
-  q.items[0] = {95, 100, 105, 110, 115};
-  q.items[1] = {97};
+  q.items[0] = {95, 100, 105, 110, 115, 120, 125, 130};
+  q.items[1] = {65};
   q.items[2] = {100};
-  q.watermarks = {115, 100, 100};  // the radar complete up to 100: the cycle at 103 still coming
-  InputMerger merger(10);
-  // The cycle at 97 is placed at 107, between the IMU samples at 105 and 110; the IMU sample at
-  // 115 waits for the radar to be complete up to 105.
-  EXPECT_EQ(q.drain(merger), (std::vector<Item>{{kImu, 95},
-                                                {kImu, 100},
-                                                {kImu, 105},
-                                                {kRadar, 97},
-                                                {kImu, 110},
-                                                {kLidar, 100}}));
-  // A radar complete only up to 99 might still deliver a cycle the scan uses: it waits.
+  q.watermarks = {130, 70, 100};
+  InputMerger merger(30);
+  // The cycle at 65 is placed at 95, after the IMU sample there; the IMU sample at 105 waits
+  // for the radar to be complete up to 75.
+  EXPECT_EQ(q.drain(merger),
+            (std::vector<Item>{{kImu, 95}, {kRadar, 65}, {kImu, 100}, {kLidar, 100}}));
+  // The cycle measured at 97 arrives (and the LiDAR is complete up to 130): placed at 127, it
+  // comes after the scan and the IMU up to 125; the sample at 130 waits for the radar to be
+  // complete up to 100.
+  q.items[1] = {97};
+  q.watermarks[1] = 97;
+  q.watermarks[2] = 130;
+  EXPECT_EQ(q.drain(merger),
+            (std::vector<Item>{
+                {kImu, 105}, {kImu, 110}, {kImu, 115}, {kImu, 120}, {kImu, 125}, {kRadar, 97}}));
+  // A radar complete only up to 69 might still deliver a cycle the scan uses: it waits.
   Queues held;
-  held.items[0] = {115};
   held.items[2] = {100};
-  held.watermarks = {115, 99, 100};
-  InputMerger waiting(10);
+  held.watermarks = {130, 69, 100};
+  InputMerger waiting(30);
   EXPECT_TRUE(held.drain(waiting).empty());
-  held.watermarks[1] = 100;
+  held.watermarks[1] = 70;
   EXPECT_EQ(held.drain(waiting), (std::vector<Item>{{kLidar, 100}}));
-  held.watermarks[1] = 105;  // both placed streams now complete up to 115 on the shifted line
-  held.watermarks[2] = 105;
-  EXPECT_EQ(held.drain(waiting), (std::vector<Item>{{kImu, 115}}));
+  // Without the lead the scan waits for the radar to reach its end.
+  Queues no_lead;
+  no_lead.items[2] = {100};
+  no_lead.watermarks = {130, 99, 100};
+  InputMerger at_once;
+  EXPECT_TRUE(no_lead.drain(at_once).empty());
+  no_lead.watermarks[1] = 100;
+  EXPECT_EQ(no_lead.drain(at_once), (std::vector<Item>{{kLidar, 100}}));
+  EXPECT_EQ(merger.stats().out_of_order, 0u);
 }
 
 TEST(InputMerger, CountsAProducerThatBrokeItsWatermark) {

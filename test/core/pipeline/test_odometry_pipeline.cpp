@@ -58,11 +58,13 @@ TEST(OdometryPipeline, RadarCyclesPushedOutUnfedAreCountedAndLateOnesDropped) {
 }
 
 TEST(OdometryPipeline, AScanIsProcessedUpToItsEnd) {
+  // As the input merger hands it over: with the samples up to its end (the newest at 1.5 s),
+  // before the one past it (1.505 s).
   Rig rig;
-  rig.imu_until(1'600'000'000);
+  rig.imu_until(1'500'000'000);
   LidarScan scan(10);
-  scan.start_ns = 1'400'000'000;
-  scan.end_ns = 1'500'000'000;
+  scan.start_ns = 1'404'000'000;
+  scan.end_ns = 1'504'000'000;
   const LioOutput& out = rig.pipeline.add_lidar(scan);
   EXPECT_TRUE(out.valid);
   EXPECT_EQ(out.time_ns, scan.end_ns);

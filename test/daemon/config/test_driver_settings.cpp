@@ -25,7 +25,7 @@ TEST(DriverSettings, TheSimulatorsSensorsAsTheDriversTakeThem) {
   EXPECT_EQ(d.imu.latency_ns, 2'000'000);
   EXPECT_EQ(d.imu.ids.rate_of_turn, 0x032u);
   EXPECT_TRUE(d.imu.sensor_sends_sample_time);
-  EXPECT_EQ(d.scan_wait_ns, 10'000'000);  // two periods at 200 Hz
+  EXPECT_EQ(d.radar_lead_ns, 30'000'000);  // sensors.radar.scan_lead_ms's default
 }
 
 TEST(DriverSettings, OneBusCarriesBothDecoders) {

@@ -35,6 +35,7 @@ TEST(SensorsConfig, ReadsTheSimulatorsFile) {
   EXPECT_EQ(s.radar.base_id, 0x400u);
   EXPECT_EQ(s.radar.cycle_rate_hz, 20.0);
   EXPECT_EQ(s.radar.latency_ns, 5'100'000);
+  EXPECT_EQ(s.radar.scan_lead_ns, 30'000'000);  // absent: the default
   // (cos 7.5 deg, 0, sin 7.5 deg, 0): pitched 15 deg about y, so its x axis points down-forward.
   const double pitch = 15.0 * std::numbers::pi / 180.0;
   EXPECT_TRUE((s.radar.body_from_radar.linear() * Eigen::Vector3d::UnitX())
@@ -121,6 +122,18 @@ TEST(SensorsConfig, ErrorsNameTheKeyTheValueAndWhatIsAllowed) {
                "sensors.imu.extrinsic: is not allowed (the identity only");
   EXPECT_PRED2(has, error_of(with(t, "latency_ms: 5.100", "latency_ms: -1")),
                "sensors.radar.latency_ms: -1 is not allowed (0..1000 ms)");
+  const std::string lead = "latency_ms: 5.100\n    scan_lead_ms: ";
+  EXPECT_EQ(parse_config(with(t, "latency_ms: 5.100", lead + "12.5"), "t.yaml")
+                .sensors.radar.scan_lead_ns,
+            12'500'000);
+  EXPECT_PRED2(has, error_of(with(t, "latency_ms: 5.100", lead + "-3")),
+               "sensors.radar.scan_lead_ms: -3 is not allowed (0..1000 ms)");
+  // At or past the radar's age limit (odometry.max_radar_age_s, 150 ms) no scan has a cycle.
+  EXPECT_PRED2(has, error_of(with(t, "latency_ms: 5.100", lead + "150")),
+               "sensors.radar.scan_lead_ms: 150 ms is not allowed (below "
+               "odometry.max_radar_age_s, 150 ms");
+  const std::string older = "odometry:\n  max_radar_age_s: 0.2\n";
+  EXPECT_EQ(error_of(with(t, "latency_ms: 5.100", lead + "150") + older), "accepted");
 }
 
 TEST(LrodomdConfig, FileLevelErrorsSayWhere) {

@@ -54,25 +54,13 @@ Replayed replay_all(const sim::test::RunDir& run) {
   return r;
 }
 
-// By time (a scan and a radar cycle placed two IMU periods after their times), then
-// IMU < radar < LiDAR; and every scan but one after the log's last sample comes after the first
-// IMU sample past its end, which the pipeline integrates up to the end.
+// By time (a radar cycle placed the default radar lead after its measurement), then
+// IMU < radar < LiDAR: so every scan comes after the IMU samples up to its end and before the
+// one past it.
 void expect_merger_order(const std::vector<Handed>& order) {
-  constexpr core::TimeNs kWait = 10'000'000;  // two periods of the simulator's 200 Hz IMU
-  core::TimeNs newest_imu = 0;
-  for (const auto& [t, stream] : order) {
-    if (stream == InputStream::kImu) newest_imu = std::max(newest_imu, t);
-  }
+  constexpr core::TimeNs kLead = 30'000'000;  // sensors.radar.scan_lead_ms's default
   std::vector<Handed> placed = order;
-  core::TimeNs last_imu = 0;
-  for (Handed& h : placed) {
-    if (h.second == InputStream::kImu) last_imu = h.first;
-    if (h.second == InputStream::kImu) continue;
-    if (h.second == InputStream::kLidar && h.first < newest_imu) {
-      EXPECT_GT(last_imu, h.first) << "scan ending at " << h.first;
-    }
-    h.first += kWait;
-  }
+  for (Handed& h : placed) h.first += h.second == InputStream::kRadar ? kLead : 0;
   EXPECT_TRUE(std::is_sorted(placed.begin(), placed.end()));
 }
 

@@ -65,11 +65,24 @@ double time_near(const Scenario& s, double x, double y, double radius) {
   return -1.0;
 }
 
-TEST(BuiltinScenarios, AreTheTen) {
+TEST(BuiltinScenarios, AreTheTwelve) {
   EXPECT_EQ(builtin_scenario_names(),
-            (std::vector<std::string>{"carpark", "carpark-deleted", "carpark-fast", "carpark-long",
-                                      "garden", "garden-deleted", "smoke", "smoke-partial",
-                                      "tunnel", "tunnel-smoke"}));
+            (std::vector<std::string>{"carpark", "carpark-deleted", "carpark-fast",
+                                      "carpark-fast-radar-phase", "carpark-long", "garden",
+                                      "garden-deleted", "smoke", "smoke-partial", "tunnel",
+                                      "tunnel-radar-phase", "tunnel-smoke"}));
+}
+
+TEST(BuiltinScenarios, TheRadarPhaseRunsMoveOnlyTheRadarsClock) {
+  for (const std::string base : {"tunnel", "carpark-fast"}) {
+    const auto phased = load_scenario(base + "-radar-phase");
+    const auto plain = load_scenario(base);
+    EXPECT_EQ(phased->radar.clock.offset_ns, 20'000'000) << base;
+    EXPECT_EQ(plain->radar.clock.offset_ns, 0) << base;
+    EXPECT_EQ(phased->radar.clock.drift_ppm, plain->radar.clock.drift_ppm) << base;
+    EXPECT_EQ(phased->end_ns, plain->end_ns) << base;
+    EXPECT_EQ(phased->lidar.sim.clock.offset_ns, plain->lidar.sim.clock.offset_ns) << base;
+  }
 }
 
 TEST(BuiltinScenarios, CarparkFastIsDrivenAtCarSpeeds) {
