@@ -55,12 +55,12 @@ void PublisherThread::run() noexcept {
       poses_.release();
       took = true;
     }
-    if (std::chrono::steady_clock::now() >= next_status_) publish_status();
+    if (std::chrono::steady_clock::now() >= next_status_) publish_status(StatusCause::kPeriodic);
     if (published_.due()) published_.publish_now_and_then(local_stats_);
     if (core_finished || worker_.stop_requested()) break;
     if (!took) std::this_thread::sleep_for(kIdleWait);
   }
-  publish_status();  // the last word: what the run ended in
+  publish_status(StatusCause::kPeriodic);  // the last word: what the run ended in
   local_stats_.stopped = true;
   published_.publish_final(local_stats_);
 }
@@ -103,11 +103,12 @@ void PublisherThread::publish(const CoreOutput& out) noexcept {
   }
   const OdometryMode mode = mode_of(lio, local_stats_.mode);
   window_.add(out, mode, latency);
-  if (track_mode(lio, mode)) publish_status();
+  if (track_mode(lio, mode)) publish_status(StatusCause::kModeChange);
 }
 
-void PublisherThread::publish_status() noexcept {
-  next_status_ = std::chrono::steady_clock::now() + kStatusPeriod;
+void PublisherThread::publish_status(StatusCause cause) noexcept {
+  const bool periodic = cause == StatusCause::kPeriodic;
+  if (periodic) next_status_ = std::chrono::steady_clock::now() + kStatusPeriod;
   try {
     SupervisorStatus supervisor;
     {
@@ -116,7 +117,8 @@ void PublisherThread::publish_status() noexcept {
     }
     // The status is built, unlike the poses, in memory of its own: a failure to allocate costs
     // this status only (counted), never the thread.
-    const StatusReport report = window_.report(supervisor);
+    const StatusReport report =
+        periodic ? window_.report(supervisor) : window_.snapshot(supervisor);
     if (dds_ != nullptr) dds_->publish(report, local_stats_.dds);
   } catch (const std::bad_alloc&) {
     ++local_stats_.dds.write_errors;

@@ -66,7 +66,10 @@ class PublisherThread {
   void publish(const CoreOutput& out) noexcept;
   // Logs a change of the odometry's mode, with its scan and time; true if it changed.
   bool track_mode(const core::LioOutput& out, OdometryMode mode) noexcept;
-  void publish_status() noexcept;
+  // The status: periodic (every second, and the last) or on a change of mode, which leaves the
+  // periodic schedule and its second's window as they are.
+  enum class StatusCause { kPeriodic, kModeChange };
+  void publish_status(StatusCause cause) noexcept;
 
   PoseRing& poses_;
   const CoreThread& core_;

@@ -37,6 +37,14 @@ void StatusWindow::add(const CoreOutput& out, OdometryMode mode, core::TimeNs sc
 }
 
 StatusReport StatusWindow::report(const SupervisorStatus& supervisor) {
+  return build(supervisor, true);
+}
+
+StatusReport StatusWindow::snapshot(const SupervisorStatus& supervisor) {
+  return build(supervisor, false);
+}
+
+StatusReport StatusWindow::build(const SupervisorStatus& supervisor, bool new_window) {
   StatusReport r;
   r.stamp_ns = stamp_ns_;
   r.mode = static_cast<std::uint8_t>(mode_);
@@ -47,7 +55,7 @@ StatusReport StatusWindow::report(const SupervisorStatus& supervisor) {
   const auto now = std::chrono::steady_clock::now();
   const double window_s = std::chrono::duration<double>(now - window_start_).count();
   r.scans_per_s = window_s > 0.0 ? static_cast<double>(times_[kCore].size()) / window_s : 0.0;
-  window_start_ = now;
+  if (new_window) window_start_ = now;
   for (std::size_t s = 0; s < kStages; ++s) {
     std::vector<core::TimeNs>& t = times_[s];
     StageLatency l{kStageNames[s], 0.0, 0.0, static_cast<std::uint32_t>(t.size())};
@@ -56,7 +64,7 @@ StatusReport StatusWindow::report(const SupervisorStatus& supervisor) {
       l.p99_ms = quantile_ms(t, 0.99);
     }
     r.latencies.push_back(std::move(l));
-    t.clear();
+    if (new_window) t.clear();
   }
   r.supervisor = supervisor;
   return r;

@@ -23,11 +23,15 @@ class StatusWindow {
   // The report on what was added since the last one, with the supervisor's part; starts a new
   // window (the mode and figures of the last scan stay until the next).
   StatusReport report(const SupervisorStatus& supervisor);
+  // The same report between the periodic ones (a change of mode): the window goes on, so the
+  // next periodic report still covers its whole second.
+  StatusReport snapshot(const SupervisorStatus& supervisor);
 
   OdometryMode mode() const noexcept { return mode_; }
 
  private:
   enum Stage : std::size_t { kRadar, kSelect, kLio, kCore, kScanToOutput, kStages };
+  StatusReport build(const SupervisorStatus& supervisor, bool new_window);
   std::array<std::vector<core::TimeNs>, kStages> times_;
   core::TimeNs stamp_ns_ = 0;
   std::uint64_t scans_ = 0;

@@ -1,6 +1,7 @@
 // The publisher's part of the status against hand-computed quantiles: nearest-rank p50 and p99 of
 // each stage over the window, scans without a known latency left out of that stage only, the
-// window emptied by each report while the scan count and the last scan's figures carry on.
+// window emptied by each periodic report (not by a change of mode's) while the scan count and the
+// last scan's figures carry on.
 
 #include <gtest/gtest.h>
 
@@ -53,11 +54,25 @@ TEST(StatusWindow, QuantilesOverTheWindowThenANewWindow) {
   EXPECT_DOUBLE_EQ(stage(r, "scan_to_output").p50_ms, 20.0);
   EXPECT_DOUBLE_EQ(stage(r, "scan_to_output").p99_ms, 30.0);
 
+  // A change of mode's status between the periodic ones leaves the window going on.
+  w.add(scan(5, 500), OdometryMode::kLidar, 40'000'000);
+  const StatusReport between = w.snapshot(supervisor);
+  EXPECT_EQ(between.mode_name, "lidar");
+  EXPECT_EQ(stage(between, "core").scans, 1u);
+  EXPECT_DOUBLE_EQ(stage(between, "core").p99_ms, 5.0);
+  w.add(scan(7, 600), OdometryMode::kLidar, 0);
+  const StatusReport second = w.report(supervisor);
+  EXPECT_EQ(stage(second, "core").scans, 2u);
+  EXPECT_DOUBLE_EQ(stage(second, "core").p50_ms, 5.0);
+  EXPECT_DOUBLE_EQ(stage(second, "core").p99_ms, 7.0);
+  EXPECT_EQ(stage(second, "scan_to_output").scans, 1u);
+  EXPECT_EQ(second.scans, 6u);
+
   const StatusReport next = w.report(supervisor);
   EXPECT_EQ(stage(next, "core").scans, 0u);
   EXPECT_DOUBLE_EQ(stage(next, "core").p99_ms, 0.0);
-  EXPECT_EQ(next.scans, 4u);
-  EXPECT_EQ(next.mode_name, "radar");
+  EXPECT_EQ(next.scans, 6u);
+  EXPECT_EQ(next.mode_name, "lidar");
   EXPECT_DOUBLE_EQ(next.scans_per_s, 0.0);
 }
 
